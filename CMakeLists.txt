@@ -1,0 +1,67 @@
+cmake_minimum_required(VERSION 3.25)
+project(nlgran VERSION 0.1.0 LANGUAGES C CXX)   # C: FindHDF5 compiles a C probe
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(NLGRAN_NATIVE "Optimise for the build machine's CPU (-march=native)" ON)
+option(NLGRAN_BUILD_TESTS "Build the tests" ON)
+option(NLGRAN_BUILD_BENCH "Build the benchmarks" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(HDF5 REQUIRED COMPONENTS C CXX)
+find_package(OpenMP REQUIRED)
+find_package(tomlplusplus 3 REQUIRED)
+find_package(CLI11 2 REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(NLGRAN_NATIVE)
+  add_compile_options($<$<CONFIG:Release>:-march=native>)
+endif()
+add_compile_options($<$<CONFIG:Release>:-O3>)
+
+# core: scene, units, profile tables, HDF5 and TOML I/O
+add_library(nlgran_core
+  core/scene.cpp
+  core/h5_file.cpp
+  core/run_file.cpp
+  core/json_writer.cpp)
+target_include_directories(nlgran_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(nlgran_core PUBLIC NLGRAN_VERSION="${PROJECT_VERSION}")
+target_link_libraries(nlgran_core PUBLIC tomlplusplus::tomlplusplus hdf5::hdf5 Eigen3::Eigen)
+
+# dem: the discrete-element engine and its measurements (no I/O)
+add_library(nlgran_dem
+  dem/restitution.cpp
+  dem/packing.cpp
+  dem/neighbor_list.cpp
+  dem/strip_profiles.cpp
+  dem/msd_recorder.cpp
+  dem/diffusivity_fit.cpp
+  dem/plane_shear.cpp
+  dem/local_law_fit.cpp)
+target_include_directories(nlgran_dem PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(nlgran_dem PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen)
+
+add_executable(nlgran
+  apps/main.cpp
+  apps/cmd_run.cpp
+  apps/cmd_fit_local.cpp
+  apps/progress_line.cpp)
+target_include_directories(nlgran PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(nlgran PRIVATE nlgran_dem nlgran_core CLI11::CLI11)
+
+if(NLGRAN_BUILD_TESTS)
+  enable_testing()
+  find_package(Catch2 2 REQUIRED)
+  include(Catch)
+  add_subdirectory(tests)
+endif()
+if(NLGRAN_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,72 @@
+// nlgran run SCENE.toml -o RUN.h5 [--threads N] [--quiet] [--progress]
+#include <omp.h>
+
+#include <cstdio>
+#include <fstream>
+
+#include "apps/commands.h"
+#include "apps/progress_line.h"
+#include "core/error.h"
+#include "core/run_file.h"
+#include "core/scene.h"
+#include "dem/plane_shear.h"
+
+namespace nlgran::apps {
+
+namespace {
+struct RunOptions {
+  std::string scene, output;
+  int threads = 0;
+  bool quiet = false, progress = false;
+};
+
+int run_command(const RunOptions& o) {
+  const Scene scene = read_scene(o.scene, SceneNeeds{true, false});
+  if (scene.geometry != Geometry::plane_shear)
+    throw InputError(o.scene + ": geometry '" + geometry_key(scene.geometry) +
+                     "' cannot be run yet: this version runs plane_shear only (walled flows are "
+                     "the next engine step)");
+  {  // fail now, not after the run, if the output cannot be written
+    const std::string probe = o.output + ".tmp-probe";
+    std::ofstream f(probe);
+    if (!f) throw InputError(o.output + ": cannot write the output file here");
+    f.close();
+    std::remove(probe.c_str());
+  }
+  const int threads = o.threads > 0 ? o.threads : omp_get_max_threads();
+  dem::PlaneShear sim(scene, threads);
+  ProgressLine line(!o.quiet, o.progress);
+  RunData data = sim.run([&](const dem::RunProgress& p) { line(p); });
+  line.finish();
+  write_run_file(o.output, scene, data);
+  for (const auto& w : data.warnings) std::fprintf(stderr, "nlgran: warning: %s\n", w.c_str());
+  if (!o.quiet) {
+    const auto& b = data.bulk;
+    std::printf("%s: %lld grains, %lld steps (dt = %.3g), %.1f s on %d thread%s, %.3g grain-steps/s\n",
+                o.output.c_str(), (long long)data.stats.grains, (long long)data.stats.steps,
+                data.stats.dt, data.stats.wall_seconds, data.stats.threads,
+                data.stats.threads == 1 ? "" : "s", data.stats.particle_steps_per_second);
+    std::printf("  I = %.5g +- %.2g   mu = %.4f +- %.4f   phi = %.4f   sigma_yy = %.4f +- %.4f\n",
+                b.at("inertial_number").value, b.at("inertial_number").err, b.at("mu").value,
+                b.at("mu").err, b.at("phi").value, b.at("sigma_yy").value, b.at("sigma_yy").err);
+    std::printf("  dv = %.4g   D = %.4g +- %.2g (fit over t = %.3g..%.3g t_i)\n", b.at("dv").value,
+                b.at("diffusivity").value, b.at("diffusivity").err,
+                data.diffusivity_window.at("t_min"), data.diffusivity_window.at("t_max"));
+  }
+  return 0;
+}
+}  // namespace
+
+void add_run_command(CLI::App& app, Action& action) {
+  auto opts = std::make_shared<RunOptions>();
+  CLI::App* cmd = app.add_subcommand("run", "Run a DEM simulation of a scene and write a run file");
+  cmd->add_option("scene", opts->scene, "Scene file (TOML)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("-o,--output", opts->output, "Run file to write (HDF5)")->required();
+  cmd->add_option("--threads", opts->threads, "OpenMP threads (default: all cores)")
+      ->check(CLI::Range(1, 1024));
+  cmd->add_flag("--quiet", opts->quiet, "Print nothing but errors and warnings");
+  cmd->add_flag("--progress", opts->progress, "Show progress even when stderr is not a terminal");
+  cmd->callback([opts, &action] { action = [opts] { return run_command(*opts); }; });
+}
+
+}  // namespace nlgran::apps

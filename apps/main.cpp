@@ -1,0 +1,41 @@
+// nlgran: one program for run / fit-local (predict / compare / demo follow).
+#include <cstdio>
+#include <exception>
+
+#include "apps/commands.h"
+#include "apps/openmp_wait_policy.h"
+#include "core/error.h"
+
+int main(int argc, char** argv) {
+  nlgran::apps::ensure_active_openmp_wait(argv);
+  CLI::App app{"nlgran: DEM simulations and continuum models of dense granular flows", "nlgran"};
+  app.set_version_flag("--version", std::string("nlgran ") + NLGRAN_VERSION);
+  app.require_subcommand(1);
+  nlgran::apps::Action action;
+  nlgran::apps::add_run_command(app, action);
+  nlgran::apps::add_fit_local_command(app, action);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "nlgran: error: %s (see nlgran --help)\n", e.what());
+    return 2;
+  }
+  try {
+    return action ? action() : 0;
+  } catch (const nlgran::InputError& e) {
+    std::fprintf(stderr, "nlgran: error: %s\n", e.what());
+    return 2;
+  } catch (const nlgran::SimulationError& e) {
+    std::fprintf(stderr, "nlgran: simulation stopped: %s\n", e.what());
+    return 3;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "nlgran: error: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,2 @@
+add_executable(bench_plane_shear bench_plane_shear.cpp)
+target_link_libraries(bench_plane_shear PRIVATE nlgran_dem nlgran_core)

@@ -1,0 +1,68 @@
+// Benchmark: particle-steps per second of sheared PS (DESIGN / issue 2), and peak memory.
+//   bench_plane_shear --height 60 --threads 1 --steps 20000 --repeats 5
+// Prepares a PS packing (H = L = height, P_w/E = 1e-3, I = 0.01), shears it for a warm-up, then
+// times `repeats` blocks of `steps` steps and prints each block and the median.
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "apps/openmp_wait_policy.h"
+#include "core/scene.h"
+#include "dem/plane_shear.h"
+
+int main(int argc, char** argv) {
+  nlgran::apps::ensure_active_openmp_wait(argv);
+  double height = 60, inertial = 0.01;
+  int threads = 1, repeats = 5;
+  long steps = 20000, warm = 5000;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string k = argv[i];
+    const char* v = argv[i + 1];
+    if (k == "--height") height = std::atof(v);
+    else if (k == "--threads") threads = std::atoi(v);
+    else if (k == "--steps") steps = std::atol(v);
+    else if (k == "--repeats") repeats = std::atoi(v);
+    else if (k == "--warmup-steps") warm = std::atol(v);
+    else if (k == "--inertial-number") inertial = std::atof(v);
+    else {
+      std::fprintf(stderr, "unknown option %s\n", k.c_str());
+      return 2;
+    }
+  }
+  nlgran::Scene scene;
+  scene.geometry = nlgran::Geometry::plane_shear;
+  scene.box.height = height;
+  scene.box.length = height;
+  scene.drive.inertial_number = inertial;
+  scene.grains.stiffness = 1000;
+  nlgran::dem::PlaneShear sim(scene, threads);
+  sim.prepare();
+  sim.shear_steps(warm);
+  const auto grains = double(sim.engine().grains.size());
+  std::vector<double> rates;
+  const auto rebuilds0 = sim.engine().rebuilds;
+  for (int r = 0; r < repeats; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    sim.shear_steps(steps);
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    rates.push_back(grains * double(steps) / s);
+    std::printf("block %d: %.4g particle-steps/s (%.3f s)\n", r, rates.back(), s);
+  }
+  std::sort(rates.begin(), rates.end());
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  const double peak_bytes = double(ru.ru_maxrss) * 1024.0;
+  std::printf("grains %.0f threads %d median %.4g particle-steps/s  rebuild every %.0f steps  "
+              "peak memory %.1f MB (%.0f bytes/grain)  contacts/grain %.2f\n",
+              grains, threads, rates[rates.size() / 2],
+              double(steps) * repeats / std::max<double>(1, double(sim.engine().rebuilds - rebuilds0)),
+              peak_bytes / 1e6, peak_bytes / grains,
+              2.0 * double(sim.engine().contacts) / grains);
+  return 0;
+}

@@ -1,0 +1,212 @@
+#include "core/h5_file.h"
+
+#include "core/error.h"
+
+namespace nlgran::h5 {
+
+namespace {
+struct Silence {
+  Silence() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+};
+void silence() { static Silence s; }
+
+struct Space {
+  hid_t id;
+  ~Space() { if (id >= 0) H5Sclose(id); }
+};
+struct Type {
+  hid_t id;
+  ~Type() { if (id >= 0) H5Tclose(id); }
+};
+struct Attr {
+  hid_t id;
+  ~Attr() { if (id >= 0) H5Aclose(id); }
+};
+struct Set {
+  hid_t id;
+  ~Set() { if (id >= 0) H5Dclose(id); }
+};
+}  // namespace
+
+Handle& Handle::operator=(Handle&& o) noexcept {
+  if (this != &o) {
+    this->~Handle();
+    id_ = o.id_, is_file_ = o.is_file_, file_ = std::move(o.file_);
+    o.id_ = -1;
+  }
+  return *this;
+}
+
+Handle::~Handle() {
+  if (id_ < 0) return;
+  if (is_file_) H5Fclose(id_);
+  else H5Gclose(id_);
+  id_ = -1;
+}
+
+void Handle::fail(const std::string& what) const { throw InputError(file_ + ": " + what); }
+
+Handle create_file(const std::string& path) {
+  silence();
+  hid_t f = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (f < 0) throw InputError(path + ": cannot create HDF5 file");
+  return Handle(f, true, path);
+}
+
+Handle open_file(const std::string& path) {
+  silence();
+  if (H5Fis_hdf5(path.c_str()) <= 0) throw InputError(path + ": not an HDF5 file (or cannot be read)");
+  hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) throw InputError(path + ": cannot open HDF5 file");
+  return Handle(f, true, path);
+}
+
+Handle Handle::group(const std::string& name) {
+  if (has(name)) return open_group(name);
+  hid_t g = H5Gcreate2(id_, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  if (g < 0) fail("cannot create group " + name);
+  return Handle(g, false, file_);
+}
+
+Handle Handle::open_group(const std::string& name) const {
+  if (!has(name)) fail("missing group /" + name);
+  hid_t g = H5Gopen2(id_, name.c_str(), H5P_DEFAULT);
+  if (g < 0) fail("cannot open group " + name);
+  return Handle(g, false, file_);
+}
+
+bool Handle::has(const std::string& path) const {
+  // check each component so that a missing parent is not an error
+  std::size_t pos = 0;
+  while (true) {
+    const std::size_t next = path.find('/', pos);
+    const std::string part = path.substr(0, next);
+    if (H5Lexists(id_, part.c_str(), H5P_DEFAULT) <= 0) return false;
+    if (next == std::string::npos) return true;
+    pos = next + 1;
+  }
+}
+
+static void write_any(Handle& h, hid_t type, const std::string& name, const void* data,
+                      std::size_t size, std::size_t rows) {
+  hsize_t dims[2];
+  int rank = 1;
+  if (rows > 0) {
+    dims[0] = rows;
+    dims[1] = size / rows;
+    rank = 2;
+  } else {
+    dims[0] = size;
+  }
+  Space space{H5Screate_simple(rank, dims, nullptr)};
+  Set set{H5Dcreate2(h.id(), name.c_str(), type, space.id, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT)};
+  if (set.id < 0 || H5Dwrite(set.id, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
+    throw InputError(h.file() + ": cannot write dataset " + name);
+}
+
+void Handle::write(const std::string& name, const std::vector<double>& v, std::size_t rows) {
+  write_any(*this, H5T_NATIVE_DOUBLE, name, v.data(), v.size(), rows);
+}
+void Handle::write(const std::string& name, const std::vector<std::int64_t>& v, std::size_t rows) {
+  write_any(*this, H5T_NATIVE_INT64, name, v.data(), v.size(), rows);
+}
+void Handle::write_scalar(const std::string& name, double v) {
+  Space space{H5Screate(H5S_SCALAR)};
+  Set set{H5Dcreate2(id_, name.c_str(), H5T_NATIVE_DOUBLE, space.id, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT)};
+  if (set.id < 0 || H5Dwrite(set.id, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, &v) < 0)
+    fail("cannot write dataset " + name);
+}
+
+void Handle::attribute(const std::string& name, const std::string& v) {
+  Type type{H5Tcopy(H5T_C_S1)};
+  H5Tset_size(type.id, v.empty() ? 1 : v.size());
+  H5Tset_strpad(type.id, H5T_STR_NULLTERM);
+  Space space{H5Screate(H5S_SCALAR)};
+  Attr a{H5Acreate2(id_, name.c_str(), type.id, space.id, H5P_DEFAULT, H5P_DEFAULT)};
+  const char* data = v.empty() ? "" : v.c_str();
+  if (a.id < 0 || H5Awrite(a.id, type.id, data) < 0) fail("cannot write attribute " + name);
+}
+void Handle::attribute(const std::string& name, double v) {
+  Space space{H5Screate(H5S_SCALAR)};
+  Attr a{H5Acreate2(id_, name.c_str(), H5T_NATIVE_DOUBLE, space.id, H5P_DEFAULT, H5P_DEFAULT)};
+  if (a.id < 0 || H5Awrite(a.id, H5T_NATIVE_DOUBLE, &v) < 0) fail("cannot write attribute " + name);
+}
+void Handle::attribute(const std::string& name, std::int64_t v) {
+  Space space{H5Screate(H5S_SCALAR)};
+  Attr a{H5Acreate2(id_, name.c_str(), H5T_NATIVE_INT64, space.id, H5P_DEFAULT, H5P_DEFAULT)};
+  if (a.id < 0 || H5Awrite(a.id, H5T_NATIVE_INT64, &v) < 0) fail("cannot write attribute " + name);
+}
+
+std::vector<double> Handle::read_doubles(const std::string& name, std::vector<std::size_t>* dims_out) const {
+  if (!has(name)) fail("missing dataset " + name);
+  Set set{H5Dopen2(id_, name.c_str(), H5P_DEFAULT)};
+  if (set.id < 0) fail("cannot open dataset " + name);
+  Space space{H5Dget_space(set.id)};
+  const int rank = H5Sget_simple_extent_ndims(space.id);
+  if (rank < 0 || rank > 2) fail("dataset " + name + " has rank " + std::to_string(rank) + " (expected 0, 1 or 2)");
+  hsize_t dims[2] = {1, 1};
+  if (rank > 0) H5Sget_simple_extent_dims(space.id, dims, nullptr);
+  Type type{H5Dget_type(set.id)};
+  if (H5Tget_class(type.id) != H5T_FLOAT && H5Tget_class(type.id) != H5T_INTEGER)
+    fail("dataset " + name + " is not numeric");
+  const std::size_t n = rank == 0 ? 1 : rank == 1 ? dims[0] : dims[0] * dims[1];
+  std::vector<double> v(n);
+  if (n > 0 && H5Dread(set.id, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
+    fail("cannot read dataset " + name);
+  if (dims_out) {
+    dims_out->clear();
+    for (int r = 0; r < rank; ++r) dims_out->push_back(dims[r]);
+  }
+  return v;
+}
+
+double Handle::read_scalar(const std::string& name) const {
+  auto v = read_doubles(name);
+  if (v.size() != 1) fail("dataset " + name + " is not a scalar");
+  return v[0];
+}
+
+bool Handle::has_attribute(const std::string& name) const { return H5Aexists(id_, name.c_str()) > 0; }
+
+std::string Handle::read_string_attribute(const std::string& name) const {
+  if (!has_attribute(name)) fail("missing attribute " + name);
+  Attr a{H5Aopen(id_, name.c_str(), H5P_DEFAULT)};
+  Type type{H5Aget_type(a.id)};
+  if (H5Tget_class(type.id) != H5T_STRING) fail("attribute " + name + " is not a string");
+  if (H5Tis_variable_str(type.id) > 0) {
+    char* s = nullptr;
+    Type mem{H5Tcopy(H5T_C_S1)};
+    H5Tset_size(mem.id, H5T_VARIABLE);
+    if (H5Aread(a.id, mem.id, &s) < 0) fail("cannot read attribute " + name);
+    std::string out = s ? s : "";
+    H5free_memory(s);
+    return out;
+  }
+  const std::size_t size = H5Tget_size(type.id);
+  std::string out(size, '\0');
+  if (H5Aread(a.id, type.id, out.data()) < 0) fail("cannot read attribute " + name);
+  out.resize(out.find('\0') == std::string::npos ? size : out.find('\0'));
+  return out;
+}
+
+double Handle::read_double_attribute(const std::string& name) const {
+  if (!has_attribute(name)) fail("missing attribute " + name);
+  Attr a{H5Aopen(id_, name.c_str(), H5P_DEFAULT)};
+  double v = 0;
+  if (H5Aread(a.id, H5T_NATIVE_DOUBLE, &v) < 0) fail("cannot read attribute " + name);
+  return v;
+}
+
+std::vector<std::string> Handle::children() const {
+  std::vector<std::string> names;
+  H5Literate(
+      id_, H5_INDEX_NAME, H5_ITER_INC, nullptr,
+      [](hid_t, const char* name, const H5L_info_t*, void* data) -> herr_t {
+        static_cast<std::vector<std::string>*>(data)->push_back(name);
+        return 0;
+      },
+      &names);
+  return names;
+}
+
+}  // namespace nlgran::h5

@@ -1,0 +1,54 @@
+#pragma once
+// A thin RAII layer over the HDF5 C API (serial build): files, groups, 1D/2D datasets and
+// scalar attributes. Errors become InputError naming the file and the object.
+#include <hdf5.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace nlgran::h5 {
+
+/// An owned HDF5 handle (file or group).
+class Handle {
+ public:
+  Handle() = default;
+  Handle(hid_t id, bool is_file, std::string file) : id_(id), is_file_(is_file), file_(std::move(file)) {}
+  Handle(Handle&& o) noexcept { *this = std::move(o); }
+  Handle& operator=(Handle&& o) noexcept;
+  Handle(const Handle&) = delete;
+  Handle& operator=(const Handle&) = delete;
+  ~Handle();
+
+  hid_t id() const { return id_; }
+  const std::string& file() const { return file_; }
+
+  Handle group(const std::string& name);              ///< create (or open) a child group
+  Handle open_group(const std::string& name) const;   ///< open an existing child group
+  bool has(const std::string& path) const;
+
+  void write(const std::string& name, const std::vector<double>& v, std::size_t rows = 0);
+  void write(const std::string& name, const std::vector<std::int64_t>& v, std::size_t rows = 0);
+  void write_scalar(const std::string& name, double v);
+  void attribute(const std::string& name, const std::string& v);
+  void attribute(const std::string& name, double v);
+  void attribute(const std::string& name, std::int64_t v);
+
+  std::vector<double> read_doubles(const std::string& name, std::vector<std::size_t>* dims = nullptr) const;
+  double read_scalar(const std::string& name) const;
+  std::string read_string_attribute(const std::string& name) const;
+  double read_double_attribute(const std::string& name) const;
+  bool has_attribute(const std::string& name) const;
+  std::vector<std::string> children() const;
+
+ private:
+  [[noreturn]] void fail(const std::string& what) const;
+  hid_t id_ = -1;
+  bool is_file_ = false;
+  std::string file_;
+};
+
+Handle create_file(const std::string& path);  ///< truncates
+Handle open_file(const std::string& path);    ///< read-only
+
+}  // namespace nlgran::h5

@@ -1,0 +1,27 @@
+#pragma once
+// A minimal JSON writer for reports (objects, numbers, strings); non-finite numbers become null.
+#include <string>
+#include <vector>
+
+namespace nlgran {
+
+class JsonWriter {
+ public:
+  JsonWriter& begin_object(const std::string& key = "");
+  JsonWriter& end_object();
+  JsonWriter& value(const std::string& key, double v);
+  JsonWriter& value(const std::string& key, const std::string& v);
+  JsonWriter& value(const std::string& key, long long v);
+  JsonWriter& array(const std::string& key, const std::vector<double>& v);
+  std::string str() const { return out_ + "\n"; }
+
+ private:
+  void key(const std::string& k);
+  static std::string quote(const std::string& s);
+  static std::string number(double v);
+  std::string out_;
+  std::vector<bool> first_{};
+  int depth_ = 0;
+};
+
+}  // namespace nlgran

@@ -1,0 +1,59 @@
+#pragma once
+// What a DEM run measures, as plain tables: the content of a run file (DESIGN 2.2).
+// Profiles are over strips of width bin_width; y is the strip centre (walled flows: relative to
+// the bottom wall line; PS: in the periodic cell). Every value has an error bar from block
+// averaging and the count of samples behind it.
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace nlgran {
+
+struct ProfileColumn {
+  std::vector<double> value, err;
+  std::vector<std::int64_t> count;  ///< samples behind each value (grain-samples, grain-origins)
+};
+
+struct ProfileTable {
+  std::vector<double> y;
+  std::map<std::string, ProfileColumn> columns;
+};
+
+struct ScalarWithError {
+  double value = 0, err = 0;
+};
+
+/// Mean square displacement of unwrapped y per strip of origin, on log-spaced lags.
+struct MsdTable {
+  std::vector<double> t;                ///< lags, t_i
+  int strips = 0;
+  std::vector<double> value;            ///< [strip * lags + lag]
+  std::vector<std::int64_t> count;      ///< grain-origin pairs behind each value
+  std::vector<double> bulk_value;       ///< all grains, [lag]
+  std::vector<std::int64_t> bulk_count;
+};
+
+struct RunStats {
+  std::int64_t steps = 0;
+  std::int64_t grains = 0;
+  std::int64_t wall_grains = 0;
+  double dt = 0;
+  double simulated_time = 0;  ///< t_i, whole run (compaction, warm-up and measurement)
+  double measured_time = 0;   ///< t_i of the measurement
+  double wall_seconds = 0;
+  int threads = 1;
+  double particle_steps_per_second = 0;
+};
+
+struct RunData {
+  ProfileTable profiles;
+  MsdTable msd;
+  std::map<std::string, ScalarWithError> bulk;          ///< PS: whole-cell values
+  std::map<std::string, std::vector<double>> series;    ///< time series, same length, with "t"
+  std::map<std::string, double> diffusivity_window;     ///< bulk fit: t_min, t_max
+  RunStats stats;
+  std::vector<std::string> warnings;
+};
+
+}  // namespace nlgran

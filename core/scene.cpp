@@ -1,0 +1,399 @@
+#include "core/scene.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <set>
+#include <sstream>
+#include <vector>
+
+#include <toml++/toml.h>
+
+#include "core/error.h"
+
+namespace nlgran {
+
+std::string geometry_key(Geometry g) {
+  switch (g) {
+    case Geometry::plane_shear: return "plane_shear";
+    case Geometry::plane_shear_gravity: return "plane_shear_gravity";
+    case Geometry::poiseuille: return "poiseuille";
+  }
+  return "?";
+}
+
+std::string geometry_short_name(Geometry g) {
+  switch (g) {
+    case Geometry::plane_shear: return "PS";
+    case Geometry::plane_shear_gravity: return "PSG";
+    case Geometry::poiseuille: return "PF";
+  }
+  return "?";
+}
+
+namespace {
+
+constexpr unsigned PS = 1u, PSG = 2u, PF = 4u, ALL = PS | PSG | PF;
+unsigned geometry_bit(Geometry g) {
+  return g == Geometry::plane_shear ? PS : g == Geometry::plane_shear_gravity ? PSG : PF;
+}
+std::string geometry_list(unsigned mask) {
+  std::string s;
+  for (auto [bit, key] : {std::pair{PS, "plane_shear"}, std::pair{PSG, "plane_shear_gravity"},
+                          std::pair{PF, "poiseuille"}})
+    if (mask & bit) s += (s.empty() ? "" : ", ") + std::string(key);
+  return s;
+}
+
+enum class Kind { real, integer, boolean, text };
+enum class Required { never, dem, model, dem_and_model };
+
+/// One key of the schema: where it lives, its type, range, which geometries use it, and where
+/// its value goes. The single source of truth for validation (defaults live in scene.h).
+struct KeySpec {
+  std::string table;  ///< "" for top level
+  std::string key;
+  Kind kind;
+  double lo, hi;
+  bool lo_open, hi_open;
+  unsigned geometries;
+  Required required;
+  std::string meaning;  ///< unit and meaning, for messages
+  std::function<void(Scene&, const toml::node&)> assign;
+  std::vector<std::string> choices = {};  ///< for text keys with a fixed set of values
+
+  std::string full() const { return table.empty() ? key : table + "." + key; }
+  std::string range() const {
+    std::ostringstream o;
+    o.precision(10);
+    auto num = [&](double v) {
+      if (v >= 1e300) o << "inf";
+      else o << v;
+    };
+    o << (lo_open ? "(" : "[");
+    num(lo);
+    o << ", ";
+    num(hi);
+    o << (hi_open ? ")" : "]");
+    return o.str();
+  }
+};
+
+constexpr double inf = std::numeric_limits<double>::infinity();
+
+template <class F>
+std::function<void(Scene&, const toml::node&)> real_to(F member_ref) {
+  return [member_ref](Scene& s, const toml::node& n) {
+    member_ref(s) = n.is_integer() ? double(n.as_integer()->get()) : n.as_floating_point()->get();
+  };
+}
+template <class F>
+std::function<void(Scene&, const toml::node&)> int_to(F member_ref) {
+  return [member_ref](Scene& s, const toml::node& n) { member_ref(s) = n.as_integer()->get(); };
+}
+
+KeySpec real(std::string table, std::string key, double lo, bool lo_open, double hi, bool hi_open,
+             unsigned geoms, Required req, std::string meaning,
+             std::function<void(Scene&, const toml::node&)> assign) {
+  return {std::move(table), std::move(key), Kind::real, lo, hi, lo_open, hi_open,
+          geoms, req, std::move(meaning), std::move(assign)};
+}
+KeySpec integer(std::string table, std::string key, double lo, double hi, unsigned geoms,
+                Required req, std::string meaning,
+                std::function<void(Scene&, const toml::node&)> assign) {
+  return {std::move(table), std::move(key), Kind::integer, lo, hi, false, false,
+          geoms, req, std::move(meaning), std::move(assign)};
+}
+
+const std::vector<KeySpec>& schema() {
+  using R = Required;
+  static const std::vector<KeySpec> keys = [] {
+    std::vector<KeySpec> k;
+    k.push_back({"", "geometry", Kind::text, 0, 0, false, false, ALL, R::never, "flow geometry",
+                 nullptr, {"plane_shear", "plane_shear_gravity", "poiseuille"}});
+    k.push_back({"", "name", Kind::text, 0, 0, false, false, ALL, R::never, "scene name",
+                 [](Scene& s, const toml::node& n) { s.name = n.as_string()->get(); }});
+    k.push_back(integer("", "seed", 0, 9.2e18, ALL, R::never, "random seed",
+                        int_to([](Scene& s) -> std::uint64_t& { return s.seed; })));
+    // [grains]
+    k.push_back(real("grains", "polydispersity", 0, false, 0.5, true, ALL, R::never,
+                     "p: diameters uniform in [(1-p)d, (1+p)d]",
+                     real_to([](Scene& s) -> double& { return s.grains.polydispersity; })));
+    k.push_back(real("grains", "friction", 0, false, 10, false, ALL, R::never,
+                     "Coulomb friction mu_g",
+                     real_to([](Scene& s) -> double& { return s.grains.friction; })));
+    k.push_back(real("grains", "restitution", 0, true, 1, false, ALL, R::never,
+                     "normal restitution e",
+                     real_to([](Scene& s) -> double& { return s.grains.restitution; })));
+    k.push_back(real("grains", "stiffness", 10, false, 1e8, false, ALL, R::never,
+                     "E / P_w (softer grains overlap by more than 0.1 d)",
+                     real_to([](Scene& s) -> double& { return s.grains.stiffness; })));
+    k.push_back(real("grains", "tangential_ratio", 0, false, 1, false, ALL, R::never,
+                     "k_t / k_n",
+                     real_to([](Scene& s) -> double& { return s.grains.tangential_ratio; })));
+    // [box]
+    k.push_back(real("box", "height", 5, false, 1e5, false, ALL, R::dem_and_model, "H/d",
+                     real_to([](Scene& s) -> double& { return s.box.height; })));
+    k.push_back(real("box", "length", 5, false, 1e5, false, ALL, R::dem, "L/d",
+                     real_to([](Scene& s) -> double& { return s.box.length; })));
+    k.push_back(real("box", "packing_fraction", 0.1, false, 0.84, false, ALL, R::never,
+                     "area fraction of the generated loose packing",
+                     real_to([](Scene& s) -> double& { return s.box.packing_fraction; })));
+    // [drive]
+    k.push_back(real("drive", "inertial_number", 0, true, 1, false, PS, R::dem_and_model,
+                     "imposed inertial number I",
+                     real_to([](Scene& s) -> double& { return s.drive.inertial_number; })));
+    k.push_back(real("drive", "wall_velocity", 0, true, 100, false, PSG, R::dem_and_model,
+                     "v_w sqrt(rho/P_w)",
+                     real_to([](Scene& s) -> double& { return s.drive.wall_velocity; })));
+    k.push_back(real("drive", "gravity", 0, false, 10, false, PSG | PF, R::dem_and_model,
+                     "G = rho g d / P_w",
+                     real_to([](Scene& s) -> double& { return s.drive.gravity; })));
+    // [run]
+    k.push_back(real("run", "warmup", 0, false, 1e9, false, ALL, R::never, "t_i before measuring",
+                     real_to([](Scene& s) -> double& { return s.run.warmup; })));
+    k.push_back(real("run", "duration", 0, true, 1e9, false, ALL, R::dem, "t_i measured",
+                     real_to([](Scene& s) -> double& { return s.run.duration; })));
+    k.push_back(real("run", "dt_fraction", 0, true, 0.1, false, ALL, R::never,
+                     "time step / collision time; above 0.1 a collision spans fewer than 10 steps",
+                     real_to([](Scene& s) -> double& { return s.run.dt_fraction; })));
+    k.push_back(real("run", "checkpoint_every", 0, true, 1e9, false, ALL, R::never,
+                     "wall-clock seconds",
+                     real_to([](Scene& s) -> double& { return s.run.checkpoint_every; })));
+    // [measure]
+    k.push_back(real("measure", "bin_width", 0.05, false, 1e4, false, ALL, R::never, "strip width in d",
+                     real_to([](Scene& s) -> double& { return s.measure.bin_width; })));
+    k.push_back(integer("measure", "msd_origins", 1, 100000, ALL, R::never, "MSD reference times",
+                        int_to([](Scene& s) -> int& { return s.measure.msd_origins; })));
+    k.push_back(integer("measure", "msd_lags", 4, 1000, ALL, R::never, "log-spaced MSD lags",
+                        int_to([](Scene& s) -> int& { return s.measure.msd_lags; })));
+    k.push_back(real("measure", "trajectory_every", 0, false, 1e9, false, ALL, R::never,
+                     "t_i between frames, 0 = off",
+                     real_to([](Scene& s) -> double& { return s.measure.trajectory_every; })));
+    k.push_back({"measure", "cage_events", Kind::boolean, 0, 0, false, false, ALL, R::never,
+                 "record cage escapes",
+                 [](Scene& s, const toml::node& n) { s.measure.cage_events = n.as_boolean()->get(); }});
+    k.push_back(real("measure", "cage_radius", 0, true, 10, false, ALL, R::never, "in d",
+                     real_to([](Scene& s) -> double& { return s.measure.cage_radius; })));
+    k.push_back(real("measure", "caging_alpha", 0, true, 1, true, ALL, R::never,
+                     "MSD exponent below which a strip is caged",
+                     real_to([](Scene& s) -> double& { return s.measure.caging_alpha; })));
+    // [model]
+    k.push_back(real("model", "mu_s", 0, false, 2, false, ALL, R::never, "yield stress ratio",
+                     real_to([](Scene& s) -> double& { return s.model.mu_s; })));
+    k.push_back(real("model", "b", 0, true, 100, false, ALL, R::never, "local-law slope",
+                     real_to([](Scene& s) -> double& { return s.model.b; })));
+    k.push_back(real("model", "A", 0, false, 100, false, ALL, R::never, "non-local amplitude",
+                     real_to([](Scene& s) -> double& { return s.model.A; })));
+    k.push_back(real("model", "t0", 0, true, 1e6, false, ALL, R::never, "fluidity time scale",
+                     real_to([](Scene& s) -> double& { return s.model.t0; })));
+    k.push_back({"model", "wall_bc", Kind::text, 0, 0, false, false, ALL, R::never,
+                 "fluidity wall condition",
+                 [](Scene& s, const toml::node& n) { s.model.wall_bc = n.as_string()->get(); },
+                 {"neumann", "local", "zero"}});
+    k.push_back(real("model", "scaling_A", 0, true, 10, false, ALL, R::never, "A_s of F-",
+                     real_to([](Scene& s) -> double& { return s.model.scaling_A; })));
+    k.push_back(real("model", "scaling_B", 0, false, 10, false, ALL, R::never, "B_s of F-",
+                     real_to([](Scene& s) -> double& { return s.model.scaling_B; })));
+    k.push_back(real("model", "diffusivity_coefficient", 0, true, 10, false, ALL, R::never,
+                     "k_D in D = k_D d^2 shear_rate",
+                     real_to([](Scene& s) -> double& { return s.model.diffusivity_coefficient; })));
+    k.push_back(real("model", "phi", 0, true, 1, true, ALL, R::never, "packing fraction for statics",
+                     real_to([](Scene& s) -> double& { return s.model.phi; })));
+    k.push_back(integer("model", "grid", 3, 1e7, ALL, R::never, "grid cells",
+                        int_to([](Scene& s) -> int& { return s.model.grid; })));
+    return k;
+  }();
+  return keys;
+}
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j)
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] != b[j - 1])});
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+class Validator {
+ public:
+  Validator(std::string origin) : origin_(std::move(origin)) {}
+
+  [[noreturn]] void fail(long line, const std::string& what) const {
+    std::ostringstream o;
+    o << origin_;
+    if (line > 0) o << ":" << line;
+    o << ": " << what;
+    throw InputError(o.str());
+  }
+
+  std::string suggestion(const std::string& table, const std::string& key) const {
+    std::string best;
+    std::size_t best_d = 3;
+    for (const auto& s : schema()) {
+      if (s.table != table) continue;
+      std::size_t d = edit_distance(key, s.key);
+      if (d < best_d) best_d = d, best = s.key;
+    }
+    return best.empty() ? "" : " (did you mean '" + best + "'?)";
+  }
+
+  void check_value(const KeySpec& s, const toml::node& n) const {
+    long line = long(n.source().begin.line);
+    const std::string name = "'" + s.full() + "'";
+    switch (s.kind) {
+      case Kind::boolean:
+        if (!n.is_boolean()) fail(line, "key " + name + " must be true or false");
+        return;
+      case Kind::text: {
+        if (!n.is_string()) fail(line, "key " + name + " must be a string");
+        const std::string v = n.as_string()->get();
+        if (!s.choices.empty() &&
+            std::find(s.choices.begin(), s.choices.end(), v) == s.choices.end()) {
+          std::string list;
+          for (const auto& c : s.choices) list += (list.empty() ? "" : " | ") + c;
+          fail(line, "key " + name + " = \"" + v + "\" is not one of " + list);
+        }
+        if (v.empty()) fail(line, "key " + name + " must not be empty");
+        return;
+      }
+      case Kind::integer: {
+        if (!n.is_integer())
+          fail(line, "key " + name + " must be an integer (" + s.meaning + ")");
+        const double v = double(n.as_integer()->get());
+        if (v < s.lo || v > s.hi)
+          fail(line, "key " + name + " = " + std::to_string(n.as_integer()->get()) +
+                         " is out of range " + s.range() + " (" + s.meaning + ")");
+        return;
+      }
+      case Kind::real: {
+        double v;
+        if (n.is_integer()) v = double(n.as_integer()->get());
+        else if (n.is_floating_point()) v = n.as_floating_point()->get();
+        else fail(line, "key " + name + " must be a number (" + s.meaning + ")");
+        if (!std::isfinite(v)) fail(line, "key " + name + " is not finite (nan or inf)");
+        const bool low = s.lo_open ? v <= s.lo : v < s.lo;
+        const bool high = s.hi_open ? v >= s.hi : v > s.hi;
+        if (low || high) {
+          std::ostringstream o;
+          o.precision(10);
+          o << "key " << name << " = " << v << " is out of range " << s.range() << " ("
+            << s.meaning << ")";
+          fail(line, o.str());
+        }
+        return;
+      }
+    }
+  }
+
+ private:
+  std::string origin_;
+};
+
+bool required_for(Required r, SceneNeeds needs) {
+  switch (r) {
+    case Required::never: return false;
+    case Required::dem: return needs.dem;
+    case Required::model: return needs.model;
+    case Required::dem_and_model: return needs.dem || needs.model;
+  }
+  return false;
+}
+
+}  // namespace
+
+Scene parse_scene(const std::string& text, const std::string& origin, SceneNeeds needs) {
+  Validator check(origin);
+  toml::table doc;
+  try {
+    doc = toml::parse(text, origin);
+  } catch (const toml::parse_error& e) {
+    check.fail(long(e.source().begin.line), "invalid TOML: " + std::string(e.description()));
+  }
+
+  Scene scene;
+  scene.source_path = origin;
+  scene.source_text = text;
+
+  // geometry first: it decides which keys are allowed
+  const toml::node* geometry_node = doc.get("geometry");
+  if (!geometry_node)
+    check.fail(0, "missing required key 'geometry' (plane_shear | plane_shear_gravity | poiseuille)");
+  const auto& specs = schema();
+  check.check_value(specs[0], *geometry_node);
+  const std::string g = geometry_node->as_string()->get();
+  scene.geometry = g == "plane_shear"           ? Geometry::plane_shear
+                   : g == "plane_shear_gravity" ? Geometry::plane_shear_gravity
+                                                : Geometry::poiseuille;
+  const unsigned gbit = geometry_bit(scene.geometry);
+
+  std::set<std::string> seen;
+  auto visit = [&](const std::string& table, const std::string& key, const toml::node& node,
+                   long key_line) {
+    const KeySpec* spec = nullptr;
+    for (const auto& s : specs)
+      if (s.table == table && s.key == key) spec = &s;
+    const std::string full = table.empty() ? key : table + "." + key;
+    if (!spec) check.fail(key_line, "unknown key '" + full + "'" + check.suggestion(table, key));
+    if (!(spec->geometries & gbit))
+      check.fail(key_line, "key '" + full + "' is not used by geometry '" + g + "' (only by " +
+                               geometry_list(spec->geometries) + ")");
+    check.check_value(*spec, node);
+    if (spec->assign) spec->assign(scene, node);
+    seen.insert(full);
+  };
+
+  static const std::set<std::string> tables = {"grains", "box", "drive", "run", "measure", "model"};
+  for (auto&& [k, v] : doc) {
+    const std::string key(k.str());
+    const long line = long(k.source().begin.line);
+    if (tables.count(key)) {
+      if (!v.is_table()) check.fail(line, "'" + key + "' must be a table ([" + key + "])");
+      for (auto&& [k2, v2] : *v.as_table()) visit(key, std::string(k2.str()), v2, long(k2.source().begin.line));
+    } else if (v.is_table()) {
+      std::string best;
+      for (const auto& t : tables)
+        if (edit_distance(key, t) <= 2) best = " (did you mean [" + t + "]?)";
+      check.fail(line, "unknown table [" + key + "]" + best);
+    } else {
+      visit("", key, v, line);
+    }
+  }
+
+  for (const auto& s : specs) {
+    if (!(s.geometries & gbit) || !required_for(s.required, needs)) continue;
+    if (!seen.count(s.full()))
+      check.fail(0, "missing required key '" + s.full() + "' (" + s.meaning + ", range " +
+                        s.range() + ")");
+  }
+
+  if (scene.name.empty()) {
+    std::string stem = origin;
+    auto slash = stem.find_last_of('/');
+    if (slash != std::string::npos) stem = stem.substr(slash + 1);
+    auto dot = stem.rfind('.');
+    if (dot != std::string::npos && dot > 0) stem = stem.substr(0, dot);
+    scene.name = stem;
+  }
+  // cross-key checks
+  if (needs.dem && scene.measure.bin_width > scene.box.height / 2)
+    check.fail(0, "key 'measure.bin_width' = " + std::to_string(scene.measure.bin_width) +
+                      " must be at most half of box.height");
+  return scene;
+}
+
+Scene read_scene(const std::string& path, SceneNeeds needs) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open scene file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_scene(text.str(), path, needs);
+}
+
+}  // namespace nlgran

@@ -1,0 +1,95 @@
+#pragma once
+// A scene: one flow to simulate and/or predict, read from a TOML file (DESIGN 2.1).
+// All quantities are in the units of core/units.h (d = rho = P_w = 1).
+#include <cstdint>
+#include <string>
+
+namespace nlgran {
+
+enum class Geometry { plane_shear, plane_shear_gravity, poiseuille };
+
+/// The scene key of a geometry ("plane_shear", ...), and its short name ("PS", "PSG", "PF").
+std::string geometry_key(Geometry g);
+std::string geometry_short_name(Geometry g);
+
+struct GrainParams {
+  double polydispersity = 0.2;    ///< diameters uniform in [(1-p)d, (1+p)d]
+  double friction = 0.5;          ///< Coulomb coefficient mu_g between grains
+  double restitution = 0.5;       ///< normal restitution e of a binary collision (measured)
+  double stiffness = 1000.0;      ///< k_n = E, in units of P_w (E / P_w)
+  double tangential_ratio = 0.5;  ///< k_t / k_n
+};
+
+struct BoxParams {
+  double height = 0.0;             ///< H/d: PS initial periodic height; walled: wall line distance
+  double length = 0.0;             ///< L/d, periodic in x
+  double packing_fraction = 0.80;  ///< area fraction of the generated loose packing
+};
+
+struct DriveParams {
+  double inertial_number = 0.0;  ///< PS: imposed I (= shear rate, t_i = 1)
+  double wall_velocity = 0.0;    ///< PSG: top wall velocity v_w sqrt(rho/P_w)
+  double gravity = 0.0;          ///< PSG, PF: G = rho g d / P_w
+};
+
+struct RunParams {
+  double warmup = 500.0;            ///< t_i driven before measuring
+  double duration = 0.0;            ///< t_i measured
+  double dt_fraction = 0.02;        ///< time step as a fraction of the binary collision time
+  double checkpoint_every = 600.0;  ///< wall-clock seconds between checkpoints
+};
+
+struct MeasureParams {
+  double bin_width = 1.0;         ///< strip width for profiles, in d
+  int msd_origins = 100;          ///< M random reference times for the MSD
+  int msd_lags = 48;              ///< number of log-spaced MSD lags
+  double trajectory_every = 0.0;  ///< t_i between trajectory frames; 0 = off
+  bool cage_events = false;       ///< record cage-escape events
+  double cage_radius = 0.3;       ///< cage-escape distance, in d
+  double caging_alpha = 0.5;      ///< a strip is caged when the MSD exponent dips below this
+};
+
+struct ModelParams {
+  double mu_s = 0.26;
+  double b = 1.1;
+  double A = 0.8;
+  double t0 = 1.0;
+  std::string wall_bc = "neumann";  ///< neumann | local | zero
+  double scaling_A = 0.002;
+  double scaling_B = 0.03;
+  double diffusivity_coefficient = 0.1;
+  double phi = 0.80;
+  int grid = 400;
+};
+
+struct Scene {
+  Geometry geometry = Geometry::plane_shear;
+  std::string name;
+  std::uint64_t seed = 1;
+  GrainParams grains;
+  BoxParams box;
+  DriveParams drive;
+  RunParams run;
+  MeasureParams measure;
+  ModelParams model;
+
+  std::string source_path;  ///< file it was read from ("" for a scene built in code)
+  std::string source_text;  ///< the TOML text, stored in run files
+};
+
+/// What a command needs from a scene: `dem` for `run`, `model` for `predict`/`compare`.
+/// Keys required by a need that is not asked for may be absent; present keys are always checked.
+struct SceneNeeds {
+  bool dem = true;
+  bool model = false;
+};
+
+/// Read and validate a scene file. Throws InputError with one line naming the file, the key, its
+/// line and the allowed range for: broken TOML, duplicate keys, unknown or misspelt keys, wrong
+/// types, NaN/inf, out-of-range values, missing required keys and keys the geometry does not use.
+Scene read_scene(const std::string& path, SceneNeeds needs = {});
+
+/// The same from TOML text; `origin` names the text in messages.
+Scene parse_scene(const std::string& toml_text, const std::string& origin, SceneNeeds needs = {});
+
+}  // namespace nlgran

@@ -1,0 +1,240 @@
+#pragma once
+// The DEM engine: grains, a boundary policy, the contact law, a Verlet list, and velocity-Verlet
+// integration of translation and rotation (kick dt/2 - drift dt - forces - kick dt/2; damping and
+// the tangential spring use the half-step velocities). Second order in dt for smooth forces.
+//
+// Boundary is a compile-time policy (lees_edwards.h for PS). The engine knows no geometry beyond
+// it: pressure control, drives and measurements live in the drivers (plane_shear.h).
+// Threads: one parallel region per step. The list rows are split evenly by pairs; thread 0 sums
+// forces into the grains' arrays, every other thread into its own buffer, reduced in a fixed
+// order, so a run is reproducible for a given seed and thread count.
+//
+// Verlet-list rebuild: each grain accumulates its displacement relative to the streaming field
+// u = shear_rate (y - H/2) e_x of the boundary (non-affine displacement; a crossing grain keeps it
+// continuous). Two listed grains get closer than at the build by at most
+//   2 max|d_na| + shear_rate * reach * t + reach * |ln(H / H_build)|,  reach = 2 a_max + skin,
+// so the list is rebuilt when that exceeds the skin.
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "dem/contact_law.h"
+#include "dem/force_loop.h"
+#include "dem/grains.h"
+#include "dem/neighbor_list.h"
+
+namespace nlgran::dem {
+
+template <class Boundary>
+class Engine {
+ public:
+  Grains grains;
+  Boundary box;
+  ContactLaw law;
+  NeighborList list;
+  double dt = 1e-3;
+  double skin = 0.25;
+  int sort_every_rebuilds = 25;  ///< reorder grains by cell every this many rebuilds (0 = never)
+
+  // results of the last force pass
+  double contact_stress_xx = 0, contact_stress_xy = 0, contact_stress_yy = 0;  ///< sums F_a l_b
+  double kinetic_yy = 0;  ///< sum m v_y^2 after the last full kick
+  std::size_t contacts = 0;
+  double max_overlap = 0;
+  std::vector<ContactRecord> records;  ///< filled by steps with kRecord
+
+  std::int64_t rebuilds = 0;
+
+  explicit Engine(int threads = 1) : threads_(std::max(1, threads)) {}
+
+  int threads() const { return threads_; }
+  double streaming_rate() const { return box.height > 0 ? box.shear_velocity / box.height : 0.0; }
+
+  /// Call after setting grains, box, law: builds the list and the first forces.
+  void initialise() {
+    displacement_x_.assign(grains.size(), 0.0);
+    displacement_y_.assign(grains.size(), 0.0);
+    rebuild(false);
+    prepare_buffers();
+#pragma omp parallel num_threads(threads_)
+    {
+      const int t = omp_get_thread_num();
+      forces_part<false>(t);
+#pragma omp barrier
+      reduce_part(t, false);
+    }
+    collect_sums<false>();
+  }
+
+  /// One velocity-Verlet step. `y_scale` rescales all y (and must match the change of
+  /// box.height made by the caller) affinely after the drift: the pressure control of PS.
+  /// kRecord: keep the contacts of the new state in `records`.
+  template <bool kRecord = false>
+  void step(double y_scale = 1.0) {
+    prepare_buffers();
+#pragma omp parallel num_threads(threads_)
+    kick_drift_part(omp_get_thread_num(), y_scale);
+    for (double m : max_d2_) max_displacement2_ = std::max(max_displacement2_, m);
+    time_since_build_ += dt;
+    box.advance(dt);
+    if (rebuild_needed()) rebuild(true);  // parallel inside
+#pragma omp parallel num_threads(threads_)
+    {
+      const int t = omp_get_thread_num();
+      forces_part<kRecord>(t);
+#pragma omp barrier
+      reduce_part(t, true);
+    }
+    collect_sums<kRecord>();
+  }
+
+  /// Kinetic energy, translational and rotational.
+  double kinetic_energy() const {
+    double e = 0;
+    for (std::size_t i = 0; i < grains.size(); ++i)
+      e += 0.5 * grains.mass[i] * (grains.vx[i] * grains.vx[i] + grains.vy[i] * grains.vy[i]) +
+           0.5 * grains.omega[i] * grains.omega[i] / grains.inv_inertia[i];
+    return e;
+  }
+
+  /// Rebuild the list now (reordering the grains by cell every sort_every_rebuilds).
+  void rebuild(bool allow_sort) {
+    std::vector<std::uint32_t> order;
+    if (allow_sort && sort_every_rebuilds > 0 && rebuilds % sort_every_rebuilds == 0 &&
+        list.cell_order().size() == grains.size()) {
+      order = list.cell_order();
+      grains.permute(order);
+      permute_vector(displacement_x_, order);
+      permute_vector(displacement_y_, order);
+    }
+    list.build(grains.x, grains.y, grains.radius, box.images(), skin, order, threads_);
+    row_bounds_ = list.balanced_rows(threads_);
+    std::fill(displacement_x_.begin(), displacement_x_.end(), 0.0);
+    std::fill(displacement_y_.begin(), displacement_y_.end(), 0.0);
+    time_since_build_ = 0;
+    height_at_build_ = box.height;
+    max_displacement2_ = 0;
+    a_max_ = 0;
+    for (double a : grains.radius) a_max_ = std::max(a_max_, a);
+    ++rebuilds;
+  }
+
+ private:
+  std::pair<std::size_t, std::size_t> chunk(std::size_t n, int t) const {
+    return {n * std::size_t(t) / std::size_t(threads_), n * std::size_t(t + 1) / std::size_t(threads_)};
+  }
+
+  template <class V>
+  static void permute_vector(V& v, const std::vector<std::uint32_t>& order) {
+    V old = v;
+    for (std::size_t k = 0; k < order.size(); ++k) v[k] = old[order[k]];
+  }
+
+  void prepare_buffers() {
+    const std::size_t n = grains.size();
+    buffers_.resize(std::size_t(threads_));
+    extra_.resize(std::size_t(threads_ > 1 ? threads_ - 1 : 0) * 3);
+    for (auto& e : extra_) e.resize(n);
+    max_d2_.assign(std::size_t(threads_), 0.0);
+    kinetic_.assign(std::size_t(threads_), 0.0);
+  }
+
+  void kick_drift_part(int t, double y_scale) {
+    const auto [lo, hi] = chunk(grains.size(), t);
+    const double half = 0.5 * dt, rate = streaming_rate(), centre = 0.5 * box.height;
+    Grains& g = grains;
+    double m2 = 0;
+    for (std::size_t i = lo; i < hi; ++i) {
+      g.vx[i] += half * g.fx[i] * g.inv_mass[i];
+      g.vy[i] += half * g.fy[i] * g.inv_mass[i];
+      g.omega[i] += half * g.torque[i] * g.inv_inertia[i];
+      const double ddx = (g.vx[i] - rate * (g.y[i] - centre)) * dt, ddy = g.vy[i] * dt;
+      g.x[i] += g.vx[i] * dt;
+      g.y[i] = (g.y[i] + g.vy[i] * dt) * y_scale;
+      g.image_y[i] += box.wrap(g.x[i], g.y[i], g.vx[i]);
+      displacement_x_[i] += ddx;
+      displacement_y_[i] += ddy;
+      m2 = std::max(m2, displacement_x_[i] * displacement_x_[i] + displacement_y_[i] * displacement_y_[i]);
+    }
+    max_d2_[std::size_t(t)] = m2;
+  }
+
+  /// Zero this thread's force arrays, then add the contact forces of its rows.
+  template <bool kRecord>
+  void forces_part(int t) {
+    const std::size_t n = grains.size();
+    ForceBuffer& buf = buffers_[std::size_t(t)];
+    if (t == 0) {
+      buf.fx = grains.fx.data(), buf.fy = grains.fy.data(), buf.torque = grains.torque.data();
+    } else {
+      const std::size_t e = std::size_t(t - 1) * 3;
+      buf.fx = extra_[e].data(), buf.fy = extra_[e + 1].data(), buf.torque = extra_[e + 2].data();
+    }
+    std::fill(buf.fx, buf.fx + n, 0.0);
+    std::fill(buf.fy, buf.fy + n, 0.0);
+    std::fill(buf.torque, buf.torque + n, 0.0);
+    buf.reset_sums();
+    accumulate_contact_forces<Boundary, kRecord>(grains, list, box, law, dt, row_bounds_[std::size_t(t)],
+                                                 row_bounds_[std::size_t(t) + 1], buf);
+  }
+
+  /// Sum the other threads' buffers into the grains' arrays; then (kick) the second half kick.
+  void reduce_part(int t, bool kick) {
+    const auto [lo, hi] = chunk(grains.size(), t);
+    Grains& g = grains;
+    for (std::size_t e = 0; e < extra_.size(); e += 3)
+      for (std::size_t i = lo; i < hi; ++i) {
+        g.fx[i] += extra_[e][i];
+        g.fy[i] += extra_[e + 1][i];
+        g.torque[i] += extra_[e + 2][i];
+      }
+    if (!kick) return;
+    const double half = 0.5 * dt;
+    double k = 0;
+    for (std::size_t i = lo; i < hi; ++i) {
+      g.vx[i] += half * g.fx[i] * g.inv_mass[i];
+      g.vy[i] += half * g.fy[i] * g.inv_mass[i];
+      g.omega[i] += half * g.torque[i] * g.inv_inertia[i];
+      k += g.mass[i] * g.vy[i] * g.vy[i];
+    }
+    kinetic_[std::size_t(t)] = k;
+  }
+
+  template <bool kRecord>
+  void collect_sums() {
+    contact_stress_xx = contact_stress_xy = contact_stress_yy = 0;
+    contacts = 0;
+    max_overlap = 0;
+    kinetic_yy = 0;
+    if constexpr (kRecord) records.clear();
+    for (std::size_t t = 0; t < buffers_.size(); ++t) {
+      const ForceBuffer& b = buffers_[t];
+      contact_stress_xx += b.stress_xx, contact_stress_xy += b.stress_xy, contact_stress_yy += b.stress_yy;
+      contacts += b.contacts;
+      max_overlap = std::max(max_overlap, b.max_overlap);
+      kinetic_yy += kinetic_[t];
+      if constexpr (kRecord) records.insert(records.end(), b.records.begin(), b.records.end());
+    }
+  }
+
+  bool rebuild_needed() const {
+    const double reach = 2 * a_max_ + skin;
+    const double drift = 2 * std::sqrt(max_displacement2_) +
+                         std::fabs(streaming_rate()) * reach * time_since_build_ +
+                         reach * std::fabs(std::log(box.height / height_at_build_));
+    return drift > skin;
+  }
+
+  int threads_;
+  std::vector<ForceBuffer> buffers_;
+  std::vector<std::vector<double>> extra_;  ///< force arrays of threads 1.. (fx, fy, torque each)
+  std::vector<double> max_d2_, kinetic_;
+  std::vector<std::size_t> row_bounds_;
+  std::vector<double> displacement_x_, displacement_y_;
+  double max_displacement2_ = 0, time_since_build_ = 0, height_at_build_ = 1, a_max_ = 0;
+};
+
+}  // namespace nlgran::dem

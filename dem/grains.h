@@ -1,0 +1,55 @@
+#pragma once
+// Flowing grains as a structure of arrays (one std::vector per property, index = grain id).
+// Units (core/units.h): d = rho = P_w = 1. Positions in d, velocities in sqrt(P_w/rho),
+// angular velocity in 1/t_i, forces in P_w d, torques in P_w d^2.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "core/units.h"
+
+namespace nlgran::dem {
+
+struct Grains {
+  std::vector<double> x, y;            ///< centre, wrapped into the box
+  std::vector<double> vx, vy, omega;   ///< translational and angular velocity
+  std::vector<double> fx, fy, torque;  ///< total force and torque of the last force pass
+  std::vector<double> radius;          ///< a_i = d_i / 2
+  std::vector<double> mass, inv_mass, inv_inertia;
+  std::vector<std::int32_t> image_y;   ///< periodic crossings in y: unwrapped y = y + image_y H
+  std::vector<std::uint32_t> id;       ///< creation index: stays with the grain when arrays are reordered
+
+  std::size_t size() const { return x.size(); }
+
+  void resize(std::size_t n) {
+    for (auto* v : {&x, &y, &vx, &vy, &omega, &fx, &fy, &torque, &radius, &mass, &inv_mass,
+                    &inv_inertia})
+      v->assign(n, 0.0);
+    image_y.assign(n, 0);
+    id.resize(n);
+    for (std::size_t i = 0; i < n; ++i) id[i] = std::uint32_t(i);
+  }
+
+  /// Set grain i's diameter and the mass and inertia that follow from it (2D density 1).
+  void set_diameter(std::size_t i, double diameter) {
+    radius[i] = diameter / 2;
+    mass[i] = units::disk_mass(diameter);
+    inv_mass[i] = 1.0 / mass[i];
+    inv_inertia[i] = 1.0 / units::disk_inertia(diameter);
+  }
+
+  /// Reorder all arrays so that new index k holds old grain order[k].
+  void permute(const std::vector<std::uint32_t>& order) {
+    auto apply = [&](auto& v) {
+      auto old = v;
+      for (std::size_t k = 0; k < order.size(); ++k) v[k] = old[order[k]];
+    };
+    for (auto* v : {&x, &y, &vx, &vy, &omega, &fx, &fy, &torque, &radius, &mass, &inv_mass,
+                    &inv_inertia})
+      apply(*v);
+    apply(image_y);
+    apply(id);
+  }
+};
+
+}  // namespace nlgran::dem

@@ -1,0 +1,62 @@
+#pragma once
+// Boundary policy for bi-periodic plane shear: Lees-Edwards images (Lees & Edwards 1972).
+// The image of the box above is shifted by `offset` in x and moves at `shear_velocity` = shear
+// rate * H relative to the box, so a grain leaving through the top re-enters at the bottom with
+// x -= offset and v_x -= shear_velocity. Pair geometry uses the minimum image, so a contact keeps
+// its identity (and its tangential history) when one of its grains crosses y = 0 or y = H.
+// A boundary policy is: minimum_image (pair displacement and velocity shift), wrap (put a grain
+// back in the box) and images() (what the neighbour search needs).
+#include <cmath>
+
+#include "dem/neighbor_list.h"
+
+namespace nlgran::dem {
+
+struct LeesEdwardsBox {
+  double length = 0;          ///< L, periodic in x
+  double height = 0;          ///< H, periodic in y with the Lees-Edwards shift
+  double offset = 0;          ///< x shift of the image above, in [0, L)
+  double shear_velocity = 0;  ///< velocity of the image above relative to the box, shear rate * H
+
+  /// Turn x_i - x_j, y_i - y_j, vx_i - vx_j into the minimum-image pair values.
+  inline void minimum_image(double& dx, double& dy, double& dvx) const {
+    if (dy > 0.5 * height) {
+      dy -= height;
+      dx -= offset;
+      dvx -= shear_velocity;
+    } else if (dy < -0.5 * height) {
+      dy += height;
+      dx += offset;
+      dvx += shear_velocity;
+    }
+    dx -= length * std::nearbyint(dx / length);
+  }
+
+  /// Put a grain back into [0, L) x [0, H); returns the change of its y image count.
+  inline int wrap(double& x, double& y, double& vx) const {
+    int crossed = 0;
+    if (y >= height) {
+      y -= height;
+      x -= offset;
+      vx -= shear_velocity;
+      crossed = 1;
+    } else if (y < 0) {
+      y += height;
+      x += offset;
+      vx += shear_velocity;
+      crossed = -1;
+    }
+    if (x >= length || x < 0) x -= length * std::floor(x / length);
+    return crossed;
+  }
+
+  /// Advance the image shift by one time step.
+  void advance(double dt) {
+    offset += shear_velocity * dt;
+    offset -= length * std::floor(offset / length);
+  }
+
+  BoxImages images() const { return {length, height, true, offset}; }
+};
+
+}  // namespace nlgran::dem

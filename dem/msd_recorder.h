@@ -1,0 +1,75 @@
+#pragma once
+// Mean square displacement of unwrapped y, per strip of origin, on the fly (DESIGN 1.3):
+//   Delta^2(t, y) = < (y_i(t_j + t) - y_i(t_j))^2 >  over grains i in strip y at t_j and over
+//   M reference times t_j drawn at random in the measurement, on log-spaced lags t.
+// Only the positions at the M origins are stored (freed after the origin's last lag), never a
+// trajectory. Origins are dealt into `groups` groups so that the diffusivity fit can be repeated
+// per group for an error bar.
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "core/run_data.h"
+
+namespace nlgran::dem {
+
+struct MsdSchedule {
+  int origins = 100;
+  int lags = 48;
+  std::int64_t first_step = 0;  ///< first step of the measurement
+  std::int64_t steps = 0;       ///< length of the measurement in steps
+  double dt = 1;
+  double min_lag = 0.01;        ///< t_i
+  double max_lag = 0;           ///< t_i; 0 = half the measurement
+  int strips = 1;
+  int groups = 10;
+};
+
+class MsdRecorder {
+ public:
+  MsdRecorder() = default;
+  MsdRecorder(const MsdSchedule& schedule, std::mt19937_64& rng);
+
+  /// Step of the next origin or lag event (INT64_MAX when done).
+  std::int64_t next_step() const {
+    return cursor_ < events_.size() ? events_[cursor_].step : INT64_MAX;
+  }
+
+  /// Handle all events of `step`: `y_unwrapped` and `strip` are indexed by grain id (strip < 0:
+  /// in no strip, counted in the bulk only).
+  void process(std::int64_t step, const std::vector<double>& y_unwrapped,
+               const std::vector<int>& strip);
+
+  const std::vector<double>& lag_times() const { return lag_time_; }
+  int groups() const { return groups_; }
+  int strips() const { return strips_; }
+
+  /// Pooled table over all origins.
+  MsdTable table() const;
+  /// MSD of one group for one strip (strip = -1: bulk), [lag]; NaN where empty.
+  std::vector<double> group_curve(int group, int strip) const;
+
+ private:
+  struct Event {
+    std::int64_t step;
+    int origin;
+    int lag;  ///< -1: take the snapshot
+  };
+  std::size_t index(int group, int strip, int lag) const {
+    return (std::size_t(group) * (strips_ + 1) + std::size_t(strip + 1)) * lag_time_.size() +
+           std::size_t(lag);
+  }
+
+  std::vector<Event> events_;
+  std::size_t cursor_ = 0;
+  std::vector<double> lag_time_;
+  std::vector<std::int64_t> lag_steps_;
+  int strips_ = 1, groups_ = 1;
+  std::vector<std::vector<double>> snapshot_y_;
+  std::vector<std::vector<int>> snapshot_strip_;
+  std::vector<int> lags_left_;
+  std::vector<double> sum_;          ///< [group][strip+1][lag], strip+1 = 0 is the bulk
+  std::vector<std::int64_t> count_;
+};
+
+}  // namespace nlgran::dem

@@ -1,0 +1,52 @@
+#pragma once
+// Verlet neighbour list built from a cell grid, with the tangential contact history stored per
+// listed pair. Half list: each pair once, as (i, j) with i < j, partners of a row sorted.
+// A pair is listed when |x_i - x_j| < a_i + a_j + skin (minimum image). The history of every
+// pair that stays listed is carried across rebuilds, including reorderings of the grains.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace nlgran::dem {
+
+/// What the neighbour search needs to know about the box: periodic in x always; in y either
+/// periodic with the x shift of the image above (Lees-Edwards), or open (walls, free space).
+struct BoxImages {
+  double length = 0;
+  double height = 0;
+  bool periodic_y = false;
+  double x_shift_above = 0;
+};
+
+class NeighborList {
+ public:
+  std::vector<std::uint32_t> row_start;  ///< size N+1; partners of i are [row_start[i], row_start[i+1])
+  std::vector<std::uint32_t> partner;
+  std::vector<double> tangential_displacement;  ///< contact history xi per listed pair
+  std::vector<std::uint8_t> touching;           ///< 1 if the pair was in contact at the last force pass
+
+  std::size_t pairs() const { return partner.size(); }
+
+  /// Build from positions and radii. `old_index_of` maps a grain's new index to its index in the
+  /// previous list (empty: unchanged order), so history follows grains that were reordered.
+  /// Throws std::invalid_argument if the box is narrower than three cells.
+  void build(const std::vector<double>& x, const std::vector<double>& y,
+             const std::vector<double>& radius, const BoxImages& box, double skin,
+             const std::vector<std::uint32_t>& old_index_of = {}, int threads = 1);
+
+  /// The order that sorts grains by cell (row-major), from the last build: for locality.
+  const std::vector<std::uint32_t>& cell_order() const { return cell_order_; }
+
+  /// The row ranges [bounds[t], bounds[t+1]) that split the pairs evenly over `parts` threads.
+  std::vector<std::size_t> balanced_rows(int parts) const;
+
+ private:
+  std::vector<std::uint32_t> cell_order_;
+  std::vector<std::uint32_t> cell_start_, cell_of_;
+  std::vector<std::uint32_t> old_row_start_, old_partner_;
+  std::vector<std::vector<std::uint32_t>> part_partner_;  ///< per-thread rows during a build
+  std::vector<double> old_history_;
+  std::vector<std::uint8_t> old_touching_;
+};
+
+}  // namespace nlgran::dem

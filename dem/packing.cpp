@@ -1,0 +1,76 @@
+#include "dem/packing.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace nlgran::dem {
+
+void generate_loose_packing(const PackingRequest& req, std::mt19937_64& rng, Grains& grains) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double target_area = req.packing_fraction * req.length * req.height;
+  std::vector<double> diameters;
+  double area = 0;
+  while (area < target_area) {
+    const double d = 1.0 + req.polydispersity * (2 * unit(rng) - 1);
+    diameters.push_back(d);
+    area += units::disk_area(d);
+  }
+  const std::size_t n = diameters.size();
+  grains.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    grains.set_diameter(i, diameters[i]);
+    grains.x[i] = req.length * unit(rng);
+    grains.y[i] = req.y_min + req.height * unit(rng);
+  }
+
+  const BoxImages box{req.length, req.height, req.periodic_y, 0.0};
+  std::vector<double> scaled(n), shift_x(n), shift_y(n);
+  NeighborList list;
+  double growth = 0.5;
+  for (int sweep = 0; sweep < 20000; ++sweep) {
+    for (std::size_t i = 0; i < n; ++i) scaled[i] = growth * grains.radius[i];
+    if (sweep % 4 == 0) {
+      // positions relative to y_min for the neighbour search
+      std::vector<double> yrel(grains.y);
+      for (auto& v : yrel) v -= req.y_min;
+      list.build(grains.x, yrel, scaled, box, 0.3);
+    }
+    std::fill(shift_x.begin(), shift_x.end(), 0.0);
+    std::fill(shift_y.begin(), shift_y.end(), 0.0);
+    double worst = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::uint32_t k = list.row_start[i]; k < list.row_start[i + 1]; ++k) {
+        const std::uint32_t j = list.partner[k];
+        double dx = grains.x[i] - grains.x[j], dy = grains.y[i] - grains.y[j];
+        if (req.periodic_y) dy -= req.height * std::nearbyint(dy / req.height);
+        dx -= req.length * std::nearbyint(dx / req.length);
+        const double r = std::sqrt(dx * dx + dy * dy);
+        const double overlap = scaled[i] + scaled[j] - r;
+        if (overlap <= 0) continue;
+        worst = std::max(worst, overlap);
+        const double nx = r > 0 ? dx / r : 1.0, ny = r > 0 ? dy / r : 0.0;
+        const double push = 0.5 * (overlap + 1e-4);
+        shift_x[i] += push * nx, shift_y[i] += push * ny;
+        shift_x[j] -= push * nx, shift_y[j] -= push * ny;
+      }
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      grains.x[i] += 0.6 * shift_x[i];
+      grains.y[i] += 0.6 * shift_y[i];
+      grains.x[i] -= req.length * std::floor(grains.x[i] / req.length);
+      if (req.periodic_y) {
+        grains.y[i] = req.y_min + std::fmod(std::fmod(grains.y[i] - req.y_min, req.height) + req.height, req.height);
+      } else {
+        const double a = scaled[i];
+        grains.y[i] = std::clamp(grains.y[i], req.y_min + a, req.y_min + req.height - a);
+      }
+    }
+    if (growth >= 1.0 && worst <= 0) return;
+    if (worst < 1e-3) growth = std::min(1.0, growth + 0.02);
+  }
+  throw std::runtime_error("could not generate a packing without overlaps at packing fraction " +
+                           std::to_string(req.packing_fraction));
+}
+
+}  // namespace nlgran::dem

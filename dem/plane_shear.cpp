@@ -1,0 +1,268 @@
+#include "dem/plane_shear.h"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "core/error.h"
+#include "dem/diffusivity_fit.h"
+#include "dem/msd_recorder.h"
+#include "dem/packing.h"
+#include "dem/strip_profiles.h"
+
+namespace nlgran::dem {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+constexpr double kShearPressureTime = 1.0;       // tau_p in shear, t_i
+constexpr double kCompactionPressureTime = 0.2;  // tau_p in the compaction, t_i
+constexpr double kMaxOverlap = 0.1;              // d
+constexpr int kBlocks = 10;
+}  // namespace
+
+PlaneShear::PlaneShear(const Scene& scene, int threads)
+    : scene_(scene), engine_(threads), rng_(scene.seed), shear_rate_(scene.drive.inertial_number) {
+  if (scene.geometry != Geometry::plane_shear)
+    throw InputError(scene.source_path + ": PlaneShear needs geometry = \"plane_shear\"");
+  engine_.law = ContactLaw::from_material(scene.grains);
+  engine_.dt = scene.run.dt_fraction *
+               mean_collision_time(engine_.law.normal_stiffness, engine_.law.damping_ratio);
+}
+
+double PlaneShear::normal_stress() const {
+  const auto& b = engine_.box;
+  return (engine_.contact_stress_yy + engine_.kinetic_yy) / (b.length * b.height);
+}
+
+double PlaneShear::pressure_scale(double tau) const {
+  const double strain_rate = (normal_stress() - 1.0) / (scene_.grains.stiffness * tau);
+  const double d = std::clamp(strain_rate * engine_.dt, -1e-4, 1e-4);
+  return 1.0 + d;
+}
+
+void PlaneShear::step_measure(bool record) {
+  const double tau = shearing_ ? kShearPressureTime : kCompactionPressureTime;
+  const double s = pressure_scale(tau);
+  auto& box = engine_.box;
+  box.height *= s;
+  box.shear_velocity = shearing_ ? shear_rate_ * box.height : 0.0;
+  if (record) engine_.step<true>(s);
+  else engine_.step<false>(s);
+  ++steps_done_;
+  if (!std::isfinite(engine_.kinetic_yy) || !std::isfinite(box.height)) {
+    std::ostringstream o;
+    o << "step " << steps_done_ << ": a grain velocity became NaN or inf";
+    throw SimulationError(o.str());
+  }
+  if (engine_.max_overlap > kMaxOverlap) {
+    std::ostringstream o;
+    o << "step " << steps_done_ << ": a contact overlaps by " << engine_.max_overlap
+      << " d (> 0.1 d): the grains are too soft for the pressure, or dt_fraction is too large";
+    throw SimulationError(o.str());
+  }
+}
+
+void PlaneShear::prepare() {
+  if (prepared_) return;
+  PackingRequest req;
+  req.length = scene_.box.length;
+  req.height = scene_.box.height;
+  req.periodic_y = true;
+  req.packing_fraction = scene_.box.packing_fraction;
+  req.polydispersity = scene_.grains.polydispersity;
+  generate_loose_packing(req, rng_, engine_.grains);
+  engine_.box = LeesEdwardsBox{scene_.box.length, scene_.box.height, 0.0, 0.0};
+  try {
+    engine_.initialise();
+  } catch (const std::invalid_argument& e) {
+    throw InputError(scene_.source_path + ": " + e.what());
+  }
+  // compaction under P_w without shear
+  const std::int64_t per_window = std::max<std::int64_t>(1, std::llround(1.0 / engine_.dt));
+  int calm_windows = 0;
+  for (int window = 0; window < 400 && calm_windows < 10; ++window) {
+    double sum = 0;
+    for (std::int64_t k = 0; k < per_window; ++k) {
+      step_measure(false);
+      sum += normal_stress();
+    }
+    const double mean = sum / double(per_window);
+    calm_windows = std::fabs(mean - 1.0) < 0.02 ? calm_windows + 1 : 0;
+    compaction_time_ += double(per_window) * engine_.dt;
+  }
+  if (calm_windows < 10)
+    warnings_.push_back("compaction did not settle within 400 t_i (pressure off by more than 2%)");
+  prepared_ = true;
+}
+
+void PlaneShear::start_shear() {
+  if (shearing_) return;
+  auto& g = engine_.grains;
+  const double centre = 0.5 * engine_.box.height;
+  for (std::size_t i = 0; i < g.size(); ++i) g.vx[i] += shear_rate_ * (g.y[i] - centre);
+  engine_.box.shear_velocity = shear_rate_ * engine_.box.height;
+  shearing_ = true;
+}
+
+void PlaneShear::shear_steps(std::int64_t steps) {
+  prepare();
+  start_shear();
+  for (std::int64_t k = 0; k < steps; ++k) step_measure(false);
+}
+
+RunData PlaneShear::run(const ProgressCallback& progress) {
+  const auto t_start = Clock::now();
+  const std::int64_t warm_steps = std::llround(scene_.run.warmup / engine_.dt);
+  const std::int64_t meas_steps = std::max<std::int64_t>(1, std::llround(scene_.run.duration / engine_.dt));
+  auto last_report = Clock::now();
+  std::int64_t steps_at_report = 0;
+  auto report = [&](const char* phase, double done_fraction, bool force) {
+    if (!progress) return;
+    const double since = seconds_since(last_report);
+    if (!force && since < 0.5) return;
+    RunProgress p;
+    p.phase = phase;
+    p.fraction = done_fraction;
+    p.simulated_time = double(steps_done_) * engine_.dt;
+    p.particle_steps_per_second =
+        since > 0 ? double(engine_.grains.size()) * double(steps_done_ - steps_at_report) / since : 0;
+    const double elapsed = seconds_since(t_start);
+    p.seconds_left = done_fraction > 0 ? elapsed * (1 - done_fraction) / done_fraction : 0;
+    progress(p);
+    last_report = Clock::now();
+    steps_at_report = steps_done_;
+  };
+
+  report("compaction", 0, true);
+  prepare();
+  start_shear();
+  const std::size_t n = engine_.grains.size();
+  // fraction of work: compaction counted as done once finished
+  const double total_steps = double(steps_done_ + warm_steps + meas_steps);
+  for (std::int64_t k = 0; k < warm_steps; ++k) {
+    step_measure(false);
+    if ((k & 255) == 0) report("warmup", double(steps_done_) / total_steps, false);
+  }
+
+  // measurement
+  const int strips = std::max(1, int(std::lround(scene_.box.height / scene_.measure.bin_width)));
+  StripProfiles profiles(strips, kBlocks, scene_.box.length);
+  const std::int64_t sample_every = std::max<std::int64_t>(
+      1, std::min<std::int64_t>(std::llround(0.1 / engine_.dt), meas_steps / 200 > 0 ? meas_steps / 200 : 1));
+  MsdSchedule schedule;
+  schedule.origins = scene_.measure.msd_origins;
+  schedule.lags = scene_.measure.msd_lags;
+  schedule.first_step = 0;
+  schedule.steps = meas_steps;
+  schedule.dt = engine_.dt;
+  schedule.min_lag = std::max(engine_.dt, 0.01);
+  schedule.strips = strips;
+  std::mt19937_64 msd_rng(scene_.seed ^ 0x9e3779b97f4a7c15ULL);
+  MsdRecorder msd(schedule, msd_rng);
+  std::vector<double> y_unwrapped(n);
+  std::vector<int> strip_of(n);
+  auto msd_events = [&](std::int64_t k) {
+    if (msd.next_step() != k) return;
+    const auto& g = engine_.grains;
+    const double h = engine_.box.height, w = h / strips;
+    for (std::size_t i = 0; i < n; ++i) {
+      y_unwrapped[g.id[i]] = g.y[i] + double(g.image_y[i]) * h;
+      strip_of[g.id[i]] = std::min(strips - 1, int(g.y[i] / w));
+    }
+    msd.process(k, y_unwrapped, strip_of);
+  };
+
+  RunData data;
+  auto& series = data.series;
+  const std::int64_t series_every = std::max<std::int64_t>(sample_every, meas_steps / 4000);
+  double height_sum = 0;
+  std::int64_t height_samples = 0;
+  msd_events(0);
+  for (std::int64_t k = 1; k <= meas_steps; ++k) {
+    const bool sample = k % sample_every == 0;
+    step_measure(sample);
+    if (sample) {
+      const auto& box = engine_.box;
+      const StripGrid grid{0.0, box.height / strips, strips, true};
+      const int block = int(std::min<std::int64_t>(kBlocks - 1, (k - 1) * kBlocks / meas_steps));
+      profiles.add_sample(block, grid, engine_.grains, engine_.records);
+      height_sum += box.height;
+      ++height_samples;
+      if (k % series_every == 0) {
+        const double area = box.length * box.height;
+        const double syy = normal_stress();
+        series["t"].push_back(double(steps_done_) * engine_.dt);
+        series["height"].push_back(box.height);
+        series["sigma_yy"].push_back(syy);
+        series["mu"].push_back(std::fabs(engine_.contact_stress_xy / area) / syy);
+        series["kinetic_energy"].push_back(engine_.kinetic_energy());
+        series["contacts_per_grain"].push_back(2.0 * double(engine_.contacts) / double(n));
+      }
+    }
+    msd_events(k);
+    if ((k & 255) == 0) report("measurement", double(steps_done_) / total_steps, false);
+  }
+
+  // results
+  const double mean_height = height_samples ? height_sum / double(height_samples) : engine_.box.height;
+  const StripGrid mean_grid{0.0, mean_height / strips, strips, true};
+  data.profiles = profiles.profiles(mean_grid, shear_rate_ * mean_height);
+  data.bulk = profiles.bulk(mean_height);
+  data.msd = msd.table();
+
+  const std::size_t lags = data.msd.t.size();
+  ProfileColumn diff, caged, alpha_min, t_min, t_max;
+  const auto& shear_col = data.profiles.columns.at("shear_rate");
+  for (int s = 0; s < strips; ++s) {
+    std::vector<double> curve(data.msd.value.begin() + std::ptrdiff_t(std::size_t(s) * lags),
+                              data.msd.value.begin() + std::ptrdiff_t(std::size_t(s + 1) * lags));
+    std::vector<std::vector<double>> groups;
+    for (int g = 0; g < msd.groups(); ++g) groups.push_back(msd.group_curve(g, s));
+    DiffusivityCriteria c;
+    c.shear_rate = std::fabs(shear_col.value[std::size_t(s)]);
+    c.caging_alpha = scene_.measure.caging_alpha;
+    const DiffusivityFit fit = fit_diffusivity(data.msd.t, curve, groups, c);
+    const std::int64_t count = lags ? data.msd.count[std::size_t(s) * lags + lags - 1] : 0;
+    diff.value.push_back(fit.value), diff.err.push_back(fit.err), diff.count.push_back(count);
+    caged.value.push_back(fit.caged ? 1 : 0), caged.err.push_back(0), caged.count.push_back(count);
+    alpha_min.value.push_back(fit.alpha_min), alpha_min.err.push_back(0), alpha_min.count.push_back(count);
+    t_min.value.push_back(fit.t_min), t_min.err.push_back(0), t_min.count.push_back(fit.lags_used);
+    t_max.value.push_back(fit.t_max), t_max.err.push_back(0), t_max.count.push_back(fit.lags_used);
+  }
+  data.profiles.columns["diffusivity"] = diff;
+  data.profiles.columns["caged"] = caged;
+  data.profiles.columns["alpha_min"] = alpha_min;
+  data.profiles.columns["diffusivity_t_min"] = t_min;
+  data.profiles.columns["diffusivity_t_max"] = t_max;
+
+  std::vector<std::vector<double>> bulk_groups;
+  for (int g = 0; g < msd.groups(); ++g) bulk_groups.push_back(msd.group_curve(g, -1));
+  DiffusivityCriteria bulk_criteria;
+  bulk_criteria.shear_rate = std::fabs(data.bulk["shear_rate"].value);
+  bulk_criteria.caging_alpha = scene_.measure.caging_alpha;
+  const DiffusivityFit bulk_fit = fit_diffusivity(data.msd.t, data.msd.bulk_value, bulk_groups, bulk_criteria);
+  data.bulk["diffusivity"] = {bulk_fit.value, bulk_fit.err};
+  data.bulk["alpha_min"] = {bulk_fit.alpha_min, 0};
+  data.diffusivity_window = {{"t_min", bulk_fit.t_min}, {"t_max", bulk_fit.t_max}};
+  if (!bulk_fit.diffusive)
+    warnings_.push_back("the bulk MSD has no diffusive window: run longer for a reliable diffusivity");
+
+  const double wall = seconds_since(t_start);
+  data.stats.steps = steps_done_;
+  data.stats.grains = std::int64_t(n);
+  data.stats.wall_grains = 0;
+  data.stats.dt = engine_.dt;
+  data.stats.simulated_time = double(steps_done_) * engine_.dt;
+  data.stats.measured_time = double(meas_steps) * engine_.dt;
+  data.stats.wall_seconds = wall;
+  data.stats.threads = engine_.threads();
+  data.stats.particle_steps_per_second = wall > 0 ? double(n) * double(steps_done_) / wall : 0;
+  data.warnings = warnings_;
+  report("done", 1.0, true);
+  return data;
+}
+
+}  // namespace nlgran::dem

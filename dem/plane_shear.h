@@ -1,0 +1,57 @@
+#pragma once
+// Bi-periodic plane shear (PS, DESIGN 1.2): Lees-Edwards boundaries at shear rate = I (t_i = 1),
+// box height under normal-stress control so that <sigma_yy> = P_w = 1.
+//
+// Pressure control (affine): dH/dt = H (sigma_yy - P_w) / (E tau_p), sigma_yy the instantaneous
+// contact + kinetic stress, E = stiffness; positions rescaled with H. It has no steady bias: H is
+// bounded, so the time average of sigma_yy - P_w vanishes. tau_p = 1 t_i in shear, 0.2 t_i in the
+// compaction.
+// Phases: loose packing at box.packing_fraction -> compaction under P_w without shear (until the
+// pressure has stayed within 2% of P_w for 10 t_i, at most 400 t_i) -> shear warm-up (affine
+// velocity profile imposed at its start) -> measurement (strip profiles every sample_interval,
+// MSD on the fly, series).
+#include <cstdint>
+#include <random>
+
+#include "core/run_data.h"
+#include "core/scene.h"
+#include "dem/engine.h"
+#include "dem/lees_edwards.h"
+#include "dem/run_progress.h"
+
+namespace nlgran::dem {
+
+class PlaneShear {
+ public:
+  PlaneShear(const Scene& scene, int threads);
+
+  /// Packing and compaction; then run() or the benchmark's shear_steps().
+  void prepare();
+  /// The whole run: prepare (if not done), warm-up, measurement. Returns the measurements.
+  RunData run(const ProgressCallback& progress = {});
+
+  /// Sheared steps under pressure control, measuring nothing (benchmarks).
+  void shear_steps(std::int64_t steps);
+  void start_shear();
+
+  const Engine<LeesEdwardsBox>& engine() const { return engine_; }
+  double dt() const { return engine_.dt; }
+  double shear_rate() const { return shear_rate_; }
+  /// Instantaneous sigma_yy (contact + kinetic) of the last step.
+  double normal_stress() const;
+
+ private:
+  double pressure_scale(double tau) const;
+  void step_measure(bool record);
+
+  Scene scene_;
+  Engine<LeesEdwardsBox> engine_;
+  std::mt19937_64 rng_;
+  double shear_rate_;
+  double compaction_time_ = 0;
+  bool prepared_ = false, shearing_ = false;
+  std::int64_t steps_done_ = 0;
+  std::vector<std::string> warnings_;
+};
+
+}  // namespace nlgran::dem

@@ -1,0 +1,250 @@
+#include "dem/strip_profiles.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace nlgran::dem {
+
+namespace {
+/// Area of the disk (centre yc, radius a) below the line y = u.
+double disk_area_below(double u, double yc, double a) {
+  const double h = std::clamp(u - yc, -a, a);
+  return h * std::sqrt(std::max(0.0, a * a - h * h)) + a * a * std::asin(h / a) +
+         0.5 * units::pi * a * a;
+}
+
+int wrap_index(int k, int n) { return ((k % n) + n) % n; }
+
+double mean_of(const std::vector<double>& v) {
+  double s = 0;
+  for (double x : v) s += x;
+  return v.empty() ? 0 : s / double(v.size());
+}
+/// Standard error of the mean of block values.
+double block_error(const std::vector<double>& v) {
+  if (v.size() < 2) return 0;
+  const double m = mean_of(v);
+  double s = 0;
+  for (double x : v) s += (x - m) * (x - m);
+  return std::sqrt(s / double(v.size() - 1) / double(v.size()));
+}
+}  // namespace
+
+void StripProfiles::Sums::add(const Sums& o) {
+  samples += o.samples;
+  n += o.n, sy += o.sy, syy += o.syy, svx += o.svx, svxy += o.svxy, svxx += o.svxx;
+  svy += o.svy, svyy += o.svyy, svyv += o.svyv;
+  area += o.area;
+  m += o.m, mvx += o.mvx, mvy += o.mvy, mvxvx += o.mvxvx, mvxvy += o.mvxvy, mvyvy += o.mvyvy;
+  cxx += o.cxx, cxy += o.cxy, cyy += o.cyy;
+}
+
+StripProfiles::StripProfiles(int strips, int blocks, double length)
+    : strips_(strips), blocks_(blocks), length_(length), sums_(std::size_t(strips) * blocks) {}
+
+void StripProfiles::add_sample(int block, const StripGrid& grid, const Grains& g,
+                               const std::vector<ContactRecord>& contacts) {
+  block = std::clamp(block, 0, blocks_ - 1);
+  const double w = grid.width;
+  const int n = grid.count;
+  for (int k = 0; k < n; ++k) at(block, k).samples += length_ * w;  // area-time of the strip
+  mean_width_sum_ += w;
+  mean_width_samples_ += 1;
+
+  auto strip_of = [&](double y) { return int(std::floor((y - grid.y0) / w)); };
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    const double yi = g.y[i], a = g.radius[i];
+    int k = strip_of(yi);
+    if (grid.periodic) k = wrap_index(k, n);
+    if (k >= 0 && k < n) {
+      Sums& s = at(block, k);
+      const double vx = g.vx[i], vy = g.vy[i], m = g.mass[i];
+      s.n += 1, s.sy += yi, s.syy += yi * yi;
+      s.svx += vx, s.svxy += vx * yi, s.svxx += vx * vx;
+      s.svy += vy, s.svyv += vy * yi, s.svyy += vy * vy;
+      s.m += m, s.mvx += m * vx, s.mvy += m * vy;
+      s.mvxvx += m * vx * vx, s.mvxvy += m * vx * vy, s.mvyvy += m * vy * vy;
+    }
+    // area pieces
+    const int k_lo = strip_of(yi - a), k_hi = strip_of(yi + a);
+    for (int kk = k_lo; kk <= k_hi; ++kk) {
+      const int kw = grid.periodic ? wrap_index(kk, n) : kk;
+      if (kw < 0 || kw >= n) continue;
+      const double lo = grid.y0 + kk * w, hi = lo + w;
+      at(block, kw).area += disk_area_below(hi, yi, a) - disk_area_below(lo, yi, a);
+    }
+  }
+
+  for (const ContactRecord& c : contacts) {
+    const double y_i = g.y[c.i];
+    const double y_j = y_i - c.ly;  // image of j as seen from i
+    const double lo = std::min(y_i, y_j), hi = std::max(y_i, y_j);
+    const double cxx = c.fx * c.lx, cxy = c.fx * c.ly, cyy = c.fy * c.ly;
+    const int k_lo = strip_of(lo), k_hi = strip_of(hi);
+    for (int kk = k_lo; kk <= k_hi; ++kk) {
+      const int kw = grid.periodic ? wrap_index(kk, n) : kk;
+      if (kw < 0 || kw >= n) continue;
+      double frac = 1.0;
+      if (k_hi > k_lo) {
+        const double s_lo = std::max(lo, grid.y0 + kk * w), s_hi = std::min(hi, grid.y0 + (kk + 1) * w);
+        frac = std::max(0.0, s_hi - s_lo) / (hi - lo);
+      }
+      Sums& s = at(block, kw);
+      s.cxx += frac * cxx, s.cxy += frac * cxy, s.cyy += frac * cyy;
+    }
+  }
+}
+
+StripProfiles::Values StripProfiles::values(const Sums& s, double) {
+  Values v{};
+  v.count = s.n;
+  if (s.samples <= 0) return v;
+  v.phi = s.area / s.samples;
+  double kxx = 0, kxy = 0, kyy = 0;
+  if (s.m > 0) {
+    kxx = s.mvxvx - s.mvx * s.mvx / s.m;
+    kxy = s.mvxvy - s.mvx * s.mvy / s.m;
+    kyy = s.mvyvy - s.mvy * s.mvy / s.m;
+  }
+  v.sxx = (s.cxx + kxx) / s.samples;
+  v.sxy = (s.cxy + kxy) / s.samples;
+  v.syy = (s.cyy + kyy) / s.samples;
+  if (s.n > 0) {
+    v.vx = s.svx / s.n;
+    const double var_y = s.syy - s.sy * s.sy / s.n;
+    auto residual = [&](double sv, double svy, double svv) {
+      double r = svv - sv * sv / s.n;
+      if (var_y > 1e-12 * s.n) {
+        const double cov = svy - sv * s.sy / s.n;
+        r -= cov * cov / var_y;
+      }
+      return std::max(0.0, r / s.n);
+    };
+    const double rx = residual(s.svx, s.svxy, s.svxx), ry = residual(s.svy, s.svyv, s.svyy);
+    v.dvx = std::sqrt(rx);
+    v.dvy = std::sqrt(ry);
+    v.dv = std::sqrt(rx + ry);
+  }
+  return v;
+}
+
+int StripProfiles::blocks_with_data() const {
+  int used = 0;
+  for (int b = 0; b < blocks_; ++b) used += at(b, 0).samples > 0;
+  return used;
+}
+
+ProfileTable StripProfiles::profiles(const StripGrid& grid, std::optional<double> velocity_jump) const {
+  const int n = strips_;
+  ProfileTable table;
+  table.y.resize(std::size_t(n));
+  const double w = mean_width_samples_ > 0 ? mean_width_sum_ / mean_width_samples_ : grid.width;
+  for (int k = 0; k < n; ++k) table.y[std::size_t(k)] = grid.y0 + (k + 0.5) * w;
+
+  // per block values, then pooled values
+  std::vector<int> used;
+  for (int b = 0; b < blocks_; ++b)
+    if (at(b, 0).samples > 0) used.push_back(b);
+  std::vector<std::vector<Values>> block_values(used.size(), std::vector<Values>(std::size_t(n)));
+  std::vector<Values> pooled(static_cast<std::size_t>(n));
+  for (int k = 0; k < n; ++k) {
+    Sums total;
+    for (std::size_t u = 0; u < used.size(); ++u) {
+      block_values[u][std::size_t(k)] = values(at(used[u], k), 0);
+      total.add(at(used[u], k));
+    }
+    pooled[std::size_t(k)] = values(total, 0);
+  }
+
+  auto shear_rate_of = [&](const std::vector<Values>& v, int k) {
+    auto vx_at = [&](int kk) {
+      if (!velocity_jump) return v[std::size_t(kk)].vx;
+      const int kw = wrap_index(kk, n);
+      return v[std::size_t(kw)].vx + (kk >= n ? *velocity_jump : kk < 0 ? -*velocity_jump : 0.0);
+    };
+    if (velocity_jump || (k > 0 && k < n - 1)) return (vx_at(k + 1) - vx_at(k - 1)) / (2 * w);
+    if (n < 2) return 0.0;
+    return k == 0 ? (vx_at(1) - vx_at(0)) / w : (vx_at(n - 1) - vx_at(n - 2)) / w;
+  };
+
+  using Getter = double (*)(const Values&);
+  const std::vector<std::pair<std::string, Getter>> direct = {
+      {"phi", [](const Values& v) { return v.phi; }},
+      {"vx", [](const Values& v) { return v.vx; }},
+      {"sigma_xx", [](const Values& v) { return v.sxx; }},
+      {"sigma_xy", [](const Values& v) { return v.sxy; }},
+      {"sigma_yy", [](const Values& v) { return v.syy; }},
+      {"mu", [](const Values& v) { return v.syy > 0 ? std::fabs(v.sxy) / v.syy : 0.0; }},
+      {"dv", [](const Values& v) { return v.dv; }},
+      {"dvx", [](const Values& v) { return v.dvx; }},
+      {"dvy", [](const Values& v) { return v.dvy; }},
+  };
+  auto fill = [&](const std::string& name, auto value_of) {
+    ProfileColumn col;
+    for (int k = 0; k < n; ++k) {
+      std::vector<double> bv;
+      for (std::size_t u = 0; u < used.size(); ++u) bv.push_back(value_of(block_values[u], k));
+      col.value.push_back(value_of(pooled, k));
+      col.err.push_back(block_error(bv));
+      col.count.push_back(std::int64_t(pooled[std::size_t(k)].count));
+    }
+    table.columns[name] = std::move(col);
+  };
+  for (const auto& [name, get] : direct)
+    fill(name, [get = get](const std::vector<Values>& v, int k) { return get(v[std::size_t(k)]); });
+  fill("shear_rate", [&](const std::vector<Values>& v, int k) { return shear_rate_of(v, k); });
+  fill("inertial_number", [&](const std::vector<Values>& v, int k) {
+    const double p = v[std::size_t(k)].syy;
+    return p > 0 ? std::fabs(shear_rate_of(v, k)) / std::sqrt(p) : 0.0;
+  });
+  return table;
+}
+
+std::map<std::string, ScalarWithError> StripProfiles::bulk(double) const {
+  std::vector<int> used;
+  for (int b = 0; b < blocks_; ++b)
+    if (at(b, 0).samples > 0) used.push_back(b);
+  auto whole = [&](int b) {
+    Sums s;
+    for (int k = 0; k < strips_; ++k) s.add(at(b, k));
+    return s;
+  };
+  struct Bulk {
+    double mu, inertial_number, phi, dv, sxx, sxy, syy, shear_rate;
+  };
+  auto bulk_of = [&](const Sums& s) {
+    Values v = values(s, 0);  // whole cell: the regression is over all grains
+    Bulk r{};
+    r.phi = v.phi, r.sxx = v.sxx, r.sxy = v.sxy, r.syy = v.syy, r.dv = v.dv;
+    r.mu = v.syy > 0 ? std::fabs(v.sxy) / v.syy : 0.0;
+    const double var_y = s.syy - s.sy * s.sy / s.n;
+    r.shear_rate = var_y > 0 ? (s.svxy - s.svx * s.sy / s.n) / var_y : 0.0;
+    r.inertial_number = v.syy > 0 ? std::fabs(r.shear_rate) / std::sqrt(v.syy) : 0.0;
+    return r;
+  };
+  Sums total;
+  std::vector<Bulk> per_block;
+  for (int b : used) {
+    Sums s = whole(b);
+    per_block.push_back(bulk_of(s));
+    total.add(s);
+  }
+  const Bulk pooled = bulk_of(total);
+  std::map<std::string, ScalarWithError> out;
+  auto put = [&](const std::string& name, double Bulk::*field) {
+    std::vector<double> bv;
+    for (const auto& b : per_block) bv.push_back(b.*field);
+    out[name] = {pooled.*field, block_error(bv)};
+  };
+  put("mu", &Bulk::mu);
+  put("inertial_number", &Bulk::inertial_number);
+  put("phi", &Bulk::phi);
+  put("dv", &Bulk::dv);
+  put("sigma_xx", &Bulk::sxx);
+  put("sigma_xy", &Bulk::sxy);
+  put("sigma_yy", &Bulk::syy);
+  put("shear_rate", &Bulk::shear_rate);
+  return out;
+}
+
+}  // namespace nlgran::dem

@@ -1,0 +1,71 @@
+#pragma once
+// Time-averaged strip profiles (DESIGN 1.3) with block error bars.
+//
+// Each sample adds, per strip of width w (strip k covers [y0 + k w, y0 + (k+1) w)):
+//  - the area of the disk pieces inside it (phi = area / (L w));
+//  - per grain centre: sums for a linear regression of v_x and v_y on y within the strip, so
+//    that dv^2 = <|v - vbar(y)|^2> is the residual about the time-averaged local profile (the
+//    mean-flow gradient inside a strip does not count as fluctuation);
+//  - the kinetic stress sum m dv (x) dv and the contact stress sum F (x) l, each contact's dipole
+//    shared among the strips its branch vector crosses in proportion to the length inside each.
+// Compression is positive. The stress of a strip is its sum / (L w samples).
+// Error bars: the measurement is cut into blocks in time; err = std(block values)/sqrt(blocks).
+// Shear rate: central difference of the pooled vx profile, (vx[k+1] - vx[k-1]) / (2 w); one-sided
+// at open ends; across a Lees-Edwards boundary the image velocity jump is added.
+#include <optional>
+#include <vector>
+
+#include "core/run_data.h"
+#include "dem/force_loop.h"
+#include "dem/grains.h"
+
+namespace nlgran::dem {
+
+struct StripGrid {
+  double y0 = 0;     ///< bottom of strip 0
+  double width = 1;  ///< strip width
+  int count = 0;
+  bool periodic = false;  ///< PS: strips wrap in y (height = count * width)
+};
+
+class StripProfiles {
+ public:
+  StripProfiles(int strips, int blocks, double length);
+
+  /// Add one sample of the state (contacts: the records of the force pass at this state).
+  void add_sample(int block, const StripGrid& grid, const Grains& g,
+                  const std::vector<ContactRecord>& contacts);
+
+  /// Profiles over the strips. `velocity_jump`: for PS the velocity of the image above
+  /// (shear rate * H), used by the shear-rate stencil across the periodic boundary.
+  ProfileTable profiles(const StripGrid& mean_grid, std::optional<double> velocity_jump) const;
+
+  /// Whole-cell values (PS): mu, inertial_number (shear rate from the regression slope of v_x on
+  /// y over all grains), phi, dv, sigma_*.
+  std::map<std::string, ScalarWithError> bulk(double cell_height) const;
+
+  int blocks_with_data() const;
+
+ private:
+  struct Sums {
+    double samples = 0;
+    double n = 0, sy = 0, syy = 0, svx = 0, svxy = 0, svxx = 0, svy = 0, svyy = 0, svyv = 0;
+    double area = 0;
+    double m = 0, mvx = 0, mvy = 0, mvxvx = 0, mvxvy = 0, mvyvy = 0;
+    double cxx = 0, cxy = 0, cyy = 0;  ///< contact sums F_a l_b
+    void add(const Sums& o);
+  };
+  struct Values {
+    double phi, vx, sxx, sxy, syy, dvx, dvy, dv, count;
+  };
+  static Values values(const Sums& s, double strip_area);
+  Sums& at(int block, int strip) { return sums_[std::size_t(block) * strips_ + strip]; }
+  const Sums& at(int block, int strip) const { return sums_[std::size_t(block) * strips_ + strip]; }
+
+  int strips_, blocks_;
+  double length_;
+  double mean_width_sum_ = 0, mean_width_samples_ = 0;
+  std::vector<Sums> sums_;  ///< [block][strip]
+};
+
+}  // namespace nlgran::dem

@@ -1,0 +1,21 @@
+add_executable(nlgran_tests
+  test_main.cpp
+  test_scene.cpp
+  test_contact.cpp
+  test_lees_edwards.cpp
+  test_plane_shear.cpp
+  test_msd.cpp
+  test_local_law_fit.cpp
+  test_run_file.cpp)
+target_link_libraries(nlgran_tests PRIVATE nlgran_dem nlgran_core Catch2::Catch2)
+catch_discover_tests(nlgran_tests)
+
+# The command line: bad input gives one line, a non-zero exit and no output file.
+add_test(NAME cli_refusals COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_refusals.sh $<TARGET_FILE:nlgran>
+         ${CMAKE_CURRENT_SOURCE_DIR}/data)
+
+# Long validation runs: ctest -L validation
+add_test(NAME validation_plane_shear_local_law
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/validation/plane_shear_local_law.sh $<TARGET_FILE:nlgran>
+                 ${PROJECT_SOURCE_DIR}/scenes/validation ${CMAKE_BINARY_DIR}/validation)
+set_tests_properties(validation_plane_shear_local_law PROPERTIES LABELS validation TIMEOUT 7200)

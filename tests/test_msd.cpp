@@ -1,0 +1,92 @@
+// The MSD recorder and the diffusivity fit on synthetic trajectories of known diffusivity.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <random>
+
+#include "dem/diffusivity_fit.h"
+#include "dem/msd_recorder.h"
+
+using namespace nlgran::dem;
+
+namespace {
+/// Drive a recorder with `grains` synthetic 1D trajectories produced by `advance(i, y)`.
+template <class Advance>
+DiffusivityFit record_and_fit(int grains, std::int64_t steps, double dt, double min_lag, Advance advance,
+                              std::vector<double>* alpha = nullptr) {
+  MsdSchedule s;
+  s.origins = 40;
+  s.lags = 40;
+  s.steps = steps;
+  s.dt = dt;
+  s.min_lag = min_lag;
+  s.strips = 1;
+  std::mt19937_64 rng(11);
+  MsdRecorder rec(s, rng);
+  std::vector<double> y(std::size_t(grains), 0.0);
+  const std::vector<int> strip(std::size_t(grains), 0);
+  for (std::int64_t k = 0; k <= steps; ++k) {
+    if (rec.next_step() == k) rec.process(k, y, strip);
+    for (int i = 0; i < grains; ++i) advance(i, y[std::size_t(i)]);
+  }
+  const nlgran::MsdTable t = rec.table();
+  std::vector<double> curve(t.value.begin(), t.value.begin() + std::ptrdiff_t(t.t.size()));
+  std::vector<std::vector<double>> groups;
+  for (int g = 0; g < rec.groups(); ++g) groups.push_back(rec.group_curve(g, 0));
+  if (alpha) *alpha = local_exponent(t.t, curve);
+  return fit_diffusivity(t.t, curve, groups, DiffusivityCriteria{});
+}
+}  // namespace
+
+TEST_CASE("a random walk of known D is recovered", "[msd]") {
+  const double D = 0.02, dt = 0.01;
+  std::mt19937_64 rng(1);
+  std::normal_distribution<double> normal(0, 1);
+  const auto fit = record_and_fit(1000, 20000, dt, dt, [&](int, double& y) { y += std::sqrt(2 * D * dt) * normal(rng); });
+  CHECK(fit.diffusive);
+  CHECK(fit.value == Approx(D).epsilon(0.05));
+  CHECK(fit.err > 0);
+  CHECK(fit.err < 0.05 * D);
+  CHECK_FALSE(fit.caged);
+}
+
+TEST_CASE("ballistic then diffusive motion gives D and no caging", "[msd]") {
+  // Ornstein-Uhlenbeck velocity, correlation time tau: MSD = 2 D (t - tau (1 - exp(-t/tau))).
+  const double D = 0.01, tau = 0.5, dt = 0.005;
+  std::mt19937_64 rng(2);
+  std::normal_distribution<double> normal(0, 1);
+  std::vector<double> v(1000, 0.0);
+  for (auto& vi : v) vi = std::sqrt(D / tau) * normal(rng);
+  std::vector<double> alpha;
+  const auto fit = record_and_fit(1000, 40000, dt, dt, [&](int i, double& y) {
+    double& vi = v[std::size_t(i)];
+    vi += -vi / tau * dt + std::sqrt(2 * D * dt) / tau * normal(rng);
+    y += vi * dt;
+  }, &alpha);
+  CHECK(alpha.front() > 1.8);  // ballistic at short lags
+  CHECK(fit.diffusive);
+  CHECK(fit.value == Approx(D).epsilon(0.05));
+  CHECK_FALSE(fit.caged);
+}
+
+TEST_CASE("caged then diffusive motion is flagged as caged and gives D", "[msd]") {
+  // A grain rattles in a harmonic cage (OU position, width 0.1) whose centre jumps by +-l at
+  // rate nu: plateau 2 * 0.1^2, then D = nu l^2 / 2.
+  const double dt = 0.01, width = 0.1, relax = 0.05, nu = 0.02, l = 0.5;
+  const double D = nu * l * l / 2;
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> normal(0, 1);
+  std::uniform_real_distribution<double> unit(0, 1);
+  std::vector<double> centre(2000, 0.0), offset(2000, 0.0);
+  const auto fit = record_and_fit(2000, 60000, dt, dt, [&](int i, double& y) {
+    double& c = centre[std::size_t(i)];
+    double& o = offset[std::size_t(i)];
+    if (unit(rng) < nu * dt) c += unit(rng) < 0.5 ? -l : l;
+    o += -o / relax * dt + std::sqrt(2 * width * width / relax * dt) * normal(rng);
+    y = c + o;
+  });
+  CHECK(fit.caged);
+  CHECK(fit.alpha_min < 0.5);
+  CHECK(fit.diffusive);
+  CHECK(fit.value == Approx(D).epsilon(0.05));
+}

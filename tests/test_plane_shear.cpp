@@ -1,0 +1,82 @@
+// The PS driver: reproducibility for a seed and thread count, and pressure control.
+#include <catch2/catch.hpp>
+
+#include "core/scene.h"
+#include "dem/plane_shear.h"
+
+namespace {
+nlgran::Scene small_scene(std::uint64_t seed) {
+  nlgran::Scene s;
+  s.geometry = nlgran::Geometry::plane_shear;
+  s.seed = seed;
+  s.box.height = 12;
+  s.box.length = 12;
+  s.drive.inertial_number = 0.05;
+  s.run.warmup = 2;
+  s.run.duration = 4;
+  s.measure.msd_origins = 10;
+  return s;
+}
+
+std::vector<double> final_state(const nlgran::Scene& scene, int threads) {
+  nlgran::dem::PlaneShear sim(scene, threads);
+  sim.prepare();
+  sim.shear_steps(3000);
+  const auto& g = sim.engine().grains;
+  std::vector<double> state;
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    state.push_back(g.x[i]);
+    state.push_back(g.vy[i]);
+    state.push_back(g.omega[i]);
+  }
+  state.push_back(sim.engine().box.height);
+  return state;
+}
+}  // namespace
+
+TEST_CASE("a run is identical for a seed and thread count", "[plane-shear][determinism]") {
+  for (int threads : {1, 2}) {
+    INFO("threads " << threads);
+    const auto a = final_state(small_scene(5), threads);
+    const auto b = final_state(small_scene(5), threads);
+    REQUIRE(a.size() == b.size());
+    CHECK(a == b);  // bitwise
+  }
+  CHECK(final_state(small_scene(5), 1) != final_state(small_scene(6), 1));
+}
+
+TEST_CASE("compaction brings the normal stress to P_w", "[plane-shear]") {
+  nlgran::dem::PlaneShear sim(small_scene(2), 1);
+  sim.prepare();
+  double sum = 0;
+  const int steps = int(5.0 / sim.dt());
+  for (int k = 0; k < steps; ++k) {
+    sim.shear_steps(1);
+    sum += sim.normal_stress();
+  }
+  CHECK(sum / steps == Approx(1.0).margin(0.1));
+  CHECK(sim.engine().box.height < 12.0);  // the loose packing was compressed
+}
+
+TEST_CASE("a short run produces every profile with error bars and counts", "[plane-shear]") {
+  auto scene = small_scene(3);
+  scene.run.warmup = 5;
+  scene.run.duration = 10;
+  nlgran::dem::PlaneShear sim(scene, 1);
+  const auto data = sim.run();
+  for (const char* name : {"phi", "vx", "shear_rate", "sigma_xx", "sigma_yy", "sigma_xy", "mu",
+                           "inertial_number", "dv", "dvx", "dvy", "diffusivity", "caged", "alpha_min"}) {
+    INFO(name);
+    REQUIRE(data.profiles.columns.count(name));
+    const auto& c = data.profiles.columns.at(name);
+    CHECK(c.value.size() == data.profiles.y.size());
+    CHECK(c.err.size() == c.value.size());
+    CHECK(c.count.size() == c.value.size());
+  }
+  CHECK(data.profiles.y.size() == 12);
+  CHECK(data.bulk.at("phi").value > 0.7);
+  CHECK(data.bulk.at("phi").value < 0.9);
+  CHECK(data.bulk.at("mu").err > 0);
+  CHECK(data.stats.grains > 100);
+  CHECK(data.msd.t.size() > 10);
+}
