@@ -75,11 +75,11 @@ class Engine {
   template <bool kRecord = false>
   void step(double y_scale = 1.0) {
     prepare_buffers();
+    box.advance(dt);  // image shift at t + dt: grains that cross during the drift wrap with it
 #pragma omp parallel num_threads(threads_)
     kick_drift_part(omp_get_thread_num(), y_scale);
     for (double m : max_d2_) max_displacement2_ = std::max(max_displacement2_, m);
     time_since_build_ += dt;
-    box.advance(dt);
     if (rebuild_needed()) rebuild(true);  // parallel inside
 #pragma omp parallel num_threads(threads_)
     {
@@ -109,6 +109,7 @@ class Engine {
       grains.permute(order);
       permute_vector(displacement_x_, order);
       permute_vector(displacement_y_, order);
+      if (vx_end_.size() == order.size()) permute_vector(vx_end_, order), permute_vector(vy_end_, order);
     }
     list.build(grains.x, grains.y, grains.radius, box.images(), skin, order, threads_);
     row_bounds_ = list.balanced_rows(threads_);
@@ -139,6 +140,7 @@ class Engine {
     extra_.resize(std::size_t(threads_ > 1 ? threads_ - 1 : 0) * 3);
     for (auto& e : extra_) e.resize(n);
     max_d2_.assign(std::size_t(threads_), 0.0);
+    if (vx_end_.size() != n) vx_end_ = grains.vx, vy_end_ = grains.vy;
     kinetic_.assign(std::size_t(threads_), 0.0);
   }
 
@@ -155,6 +157,8 @@ class Engine {
       g.x[i] += g.vx[i] * dt;
       g.y[i] = (g.y[i] + g.vy[i] * dt) * y_scale;
       g.image_y[i] += box.wrap(g.x[i], g.y[i], g.vx[i]);
+      vx_end_[i] = g.vx[i] + half * g.fx[i] * g.inv_mass[i];
+      vy_end_[i] = g.vy[i] + half * g.fy[i] * g.inv_mass[i];
       displacement_x_[i] += ddx;
       displacement_y_[i] += ddy;
       m2 = std::max(m2, displacement_x_[i] * displacement_x_[i] + displacement_y_[i] * displacement_y_[i]);
@@ -178,7 +182,8 @@ class Engine {
     std::fill(buf.torque, buf.torque + n, 0.0);
     buf.reset_sums();
     accumulate_contact_forces<Boundary, kRecord>(grains, list, box, law, dt, row_bounds_[std::size_t(t)],
-                                                 row_bounds_[std::size_t(t) + 1], buf);
+                                                 row_bounds_[std::size_t(t) + 1], buf,
+                                                 vx_end_.data(), vy_end_.data());
   }
 
   /// Sum the other threads' buffers into the grains' arrays; then (kick) the second half kick.
@@ -232,6 +237,7 @@ class Engine {
   std::vector<ForceBuffer> buffers_;
   std::vector<std::vector<double>> extra_;  ///< force arrays of threads 1.. (fx, fy, torque each)
   std::vector<double> max_d2_, kinetic_;
+  std::vector<double> vx_end_, vy_end_;  ///< velocities predicted at the end of the step (dashpot)
   std::vector<std::size_t> row_bounds_;
   std::vector<double> displacement_x_, displacement_y_;
   double max_displacement2_ = 0, time_since_build_ = 0, height_at_build_ = 1, a_max_ = 0;

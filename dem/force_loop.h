@@ -42,10 +42,14 @@ struct ForceBuffer {
   }
 };
 
+/// `vx_end`, `vy_end`: velocities predicted at the end of the step (v_half + dt/2 F_old/m), used
+/// for the dashpot so that it acts on v(t + dt) as velocity Verlet requires; the tangential spring
+/// grows with the half-step velocity, which is the exact displacement rate over the step.
 template <class Boundary, bool kRecord>
 void accumulate_contact_forces(const Grains& g, NeighborList& list, const Boundary& box,
                                const ContactLaw& law, double dt, std::size_t row_begin,
-                               std::size_t row_end, ForceBuffer& out) {
+                               std::size_t row_end, ForceBuffer& out,
+                               const double* __restrict vx_end, const double* __restrict vy_end) {
   const double* __restrict x = g.x.data();
   const double* __restrict y = g.y.data();
   const double* __restrict vx = g.vx.data();
@@ -65,12 +69,13 @@ void accumulate_contact_forces(const Grains& g, NeighborList& list, const Bounda
   std::size_t contacts = 0;
   for (std::size_t i = row_begin; i < row_end; ++i) {
     const double xi = x[i], yi = y[i], vxi = vx[i], vyi = vy[i], ai = radius[i], mi = mass[i];
+    const double vxi_end = vx_end[i], vyi_end = vy_end[i];
     const double spin_i = ai * omega[i];
     double fxi = 0, fyi = 0, ti = 0;
     for (std::uint32_t k = row_start[i]; k < row_start[i + 1]; ++k) {
       const std::uint32_t j = partner[k];
-      double dx = xi - x[j], dy = yi - y[j], dvx = vxi - vx[j];
-      box.minimum_image(dx, dy, dvx);
+      double dx = xi - x[j], dy = yi - y[j], dvx = 0;
+      box.minimum_image(dx, dy, dvx);  // dvx: the image velocity shift
       const double r2 = dx * dx + dy * dy;
       const double reach = ai + radius[j];
       if (r2 >= reach * reach) {
@@ -82,9 +87,9 @@ void accumulate_contact_forces(const Grains& g, NeighborList& list, const Bounda
       const double inv_r = 1.0 / r;
       const double nx = dx * inv_r, ny = dy * inv_r;
       const double overlap = reach - r;
-      const double dvy = vyi - vy[j];
-      const double vn = dvx * nx + dvy * ny;
-      const double vt = -dvx * ny + dvy * nx - (spin_i + radius[j] * omega[j]);
+      const double dvx_half = vxi - vx[j] + dvx, dvy_half = vyi - vy[j];
+      const double vn = (vxi_end - vx_end[j] + dvx) * nx + (vyi_end - vy_end[j]) * ny;
+      const double vt = -dvx_half * ny + dvy_half * nx - (spin_i + radius[j] * omega[j]);
       const double mj = mass[j];
       const double weight = touching[k] ? 1.0 : onset_damping_weight(overlap, vn, dt);
       touching[k] = 1;

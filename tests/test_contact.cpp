@@ -36,7 +36,6 @@ double measured_restitution(double e, double dt_fraction) {
 TEST_CASE("a head-on collision of unequal grains returns the restitution", "[contact]") {
   for (double e : {0.5, 0.9}) {
     INFO("e = " << e);
-    for (double f : {0.04, 0.02, 0.01, 0.005}) WARN("dt " << f << " e " << measured_restitution(e, f));
     CHECK(measured_restitution(e, 0.02) == Approx(e).margin(1e-3));
   }
 }
@@ -125,7 +124,7 @@ double energy_drift(double dt_fraction) {
 }
 }  // namespace
 
-TEST_CASE("energy is conserved at e = 1, mu_g = 0 to second order in dt", "[contact][integrator]") {
+TEST_CASE("energy is conserved at e = 1 and mu_g = 0 to second order in dt", "[contact][integrator]") {
   const double e1 = energy_drift(0.04), e2 = energy_drift(0.02), e3 = energy_drift(0.01);
   const double order1 = std::log2(e1 / e2), order2 = std::log2(e2 / e3);
   INFO("max relative energy error " << e1 << " " << e2 << " " << e3 << "; orders " << order1 << " " << order2);

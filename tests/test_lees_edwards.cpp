@@ -35,13 +35,13 @@ TEST_CASE("a contact keeps its history while a grain crosses the Lees-Edwards bo
   // A near the top moving up (it crosses y = H within a few steps); B near the bottom, whose
   // image above touches A. The same pair placed mid-box, with B given its image's velocity,
   // must feel the same forces step by step.
-  const GrainInit a_cross{5.0, H - 0.02, 0.1, 0.3, 0.2, 1.0};
-  const GrainInit b_cross{5.3 - offset, 0.87, -0.2 - V, -0.1, -0.1, 0.9};
+  const GrainInit a_cross{5.0, H - 0.002, 0.1, 1.0, 0.2, 1.0};
+  const GrainInit b_cross{5.3 - offset, 0.87, -0.2 - V, 0.8, -0.1, 0.9};
   auto crossing = make_engine({a_cross, b_cross}, m, 0.02, L);
   crossing.box = nlgran::dem::LeesEdwardsBox{L, H, offset, V};
   crossing.initialise();
-  const GrainInit a_mid{5.0, 9.98, 0.1, 0.3, 0.2, 1.0};
-  const GrainInit b_mid{5.3, 10.87, -0.2, -0.1, -0.1, 0.9};
+  const GrainInit a_mid{5.0, 9.998, 0.1, 1.0, 0.2, 1.0};
+  const GrainInit b_mid{5.3, 10.87, -0.2, 0.8, -0.1, 0.9};
   auto middle = make_engine({a_mid, b_mid}, m, 0.02, L);
   REQUIRE(crossing.contacts == 1);
   REQUIRE(middle.contacts == 1);

@@ -47,15 +47,10 @@ TEST_CASE("a run is identical for a seed and thread count", "[plane-shear][deter
 
 TEST_CASE("compaction brings the normal stress to P_w", "[plane-shear]") {
   nlgran::dem::PlaneShear sim(small_scene(2), 1);
-  sim.prepare();
-  double sum = 0;
-  const int steps = int(5.0 / sim.dt());
-  for (int k = 0; k < steps; ++k) {
-    sim.shear_steps(1);
-    sum += sim.normal_stress();
-  }
-  CHECK(sum / steps == Approx(1.0).margin(0.1));
-  CHECK(sim.engine().box.height < 12.0);  // the loose packing was compressed
+  sim.prepare();  // ends when the pressure has stayed within 2% of P_w for 10 t_i
+  CHECK(sim.normal_stress() == Approx(1.0).margin(0.05));
+  // the loose packing was compressed (a frictional packing jams near the generated 0.80)
+  CHECK(sim.engine().box.height < 12.0);
 }
 
 TEST_CASE("a short run produces every profile with error bars and counts", "[plane-shear]") {

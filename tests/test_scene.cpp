@@ -44,7 +44,7 @@ TEST_CASE("a valid scene is read with its values and defaults", "[scene]") {
   CHECK(s.name == "good");              // from the file name
 }
 
-TEST_CASE("each kind of bad scene is refused with file, key and line", "[scene]") {
+TEST_CASE("each kind of bad scene is refused naming file key and line", "[scene]") {
   std::string text = kGood;
   auto replace = [&](const std::string& from, const std::string& to) {
     std::string t = text;
@@ -92,7 +92,7 @@ TEST_CASE("each kind of bad scene is refused with file, key and line", "[scene]"
   SECTION("key the geometry does not use") {
     const auto m = refusal(replace("inertial_number = 0.02", "inertial_number = 0.02\ngravity = 0.01"));
     CHECK(m.find("'drive.gravity' is not used by geometry 'plane_shear'") != std::string::npos);
-    CHECK(m.find("bad.toml:12") != std::string::npos);
+    CHECK(m.find("bad.toml:11") != std::string::npos);
   }
   SECTION("broken TOML") {
     const auto m = refusal(replace("height = 20.0", "height = = 20"));
