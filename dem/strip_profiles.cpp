@@ -95,20 +95,25 @@ void StripProfiles::add_sample(int block, const StripGrid& grid, const Grains& g
   }
 }
 
-StripProfiles::Values StripProfiles::values(const Sums& s, double) {
+StripProfiles::Kinetic StripProfiles::kinetic(const Sums& s) {
+  Kinetic k;
+  if (s.m > 0) {
+    k.xx = s.mvxvx - s.mvx * s.mvx / s.m;
+    k.xy = s.mvxvy - s.mvx * s.mvy / s.m;
+    k.yy = s.mvyvy - s.mvy * s.mvy / s.m;
+  }
+  return k;
+}
+
+StripProfiles::Values StripProfiles::values(const Sums& s, const Kinetic* kinetic_override) {
   Values v{};
   v.count = s.n;
   if (s.samples <= 0) return v;
   v.phi = s.area / s.samples;
-  double kxx = 0, kxy = 0, kyy = 0;
-  if (s.m > 0) {
-    kxx = s.mvxvx - s.mvx * s.mvx / s.m;
-    kxy = s.mvxvy - s.mvx * s.mvy / s.m;
-    kyy = s.mvyvy - s.mvy * s.mvy / s.m;
-  }
-  v.sxx = (s.cxx + kxx) / s.samples;
-  v.sxy = (s.cxy + kxy) / s.samples;
-  v.syy = (s.cyy + kyy) / s.samples;
+  const Kinetic k = kinetic_override ? *kinetic_override : kinetic(s);
+  v.sxx = (s.cxx + k.xx) / s.samples;
+  v.sxy = (s.cxy + k.xy) / s.samples;
+  v.syy = (s.cyy + k.yy) / s.samples;
   if (s.n > 0) {
     v.vx = s.svx / s.n;
     const double var_y = s.syy - s.sy * s.sy / s.n;
@@ -150,10 +155,10 @@ ProfileTable StripProfiles::profiles(const StripGrid& grid, std::optional<double
   for (int k = 0; k < n; ++k) {
     Sums total;
     for (std::size_t u = 0; u < used.size(); ++u) {
-      block_values[u][std::size_t(k)] = values(at(used[u], k), 0);
+      block_values[u][std::size_t(k)] = values(at(used[u], k));
       total.add(at(used[u], k));
     }
-    pooled[std::size_t(k)] = values(total, 0);
+    pooled[std::size_t(k)] = values(total);
   }
 
   auto shear_rate_of = [&](const std::vector<Values>& v, int k) {
@@ -204,16 +209,22 @@ std::map<std::string, ScalarWithError> StripProfiles::bulk(double) const {
   std::vector<int> used;
   for (int b = 0; b < blocks_; ++b)
     if (at(b, 0).samples > 0) used.push_back(b);
-  auto whole = [&](int b) {
-    Sums s;
-    for (int k = 0; k < strips_; ++k) s.add(at(b, k));
-    return s;
+  // whole cell: sums over strips, with the kinetic stress of each strip's own fluctuations
+  struct Whole {
+    Sums sums;
+    Kinetic kin;
+  };
+  auto add_strip = [](Whole& w, const Sums& s) {
+    w.sums.add(s);
+    const Kinetic k = kinetic(s);
+    w.kin.xx += k.xx, w.kin.xy += k.xy, w.kin.yy += k.yy;
   };
   struct Bulk {
     double mu, inertial_number, phi, dv, sxx, sxy, syy, shear_rate;
   };
-  auto bulk_of = [&](const Sums& s) {
-    Values v = values(s, 0);  // whole cell: the regression is over all grains
+  auto bulk_of = [&](const Whole& w) {
+    const Sums& s = w.sums;
+    Values v = values(s, &w.kin);  // the velocity regression is over all grains
     Bulk r{};
     r.phi = v.phi, r.sxx = v.sxx, r.sxy = v.sxy, r.syy = v.syy, r.dv = v.dv;
     r.mu = v.syy > 0 ? std::fabs(v.sxy) / v.syy : 0.0;
@@ -222,12 +233,15 @@ std::map<std::string, ScalarWithError> StripProfiles::bulk(double) const {
     r.inertial_number = v.syy > 0 ? std::fabs(r.shear_rate) / std::sqrt(v.syy) : 0.0;
     return r;
   };
-  Sums total;
+  Whole total;
   std::vector<Bulk> per_block;
   for (int b : used) {
-    Sums s = whole(b);
-    per_block.push_back(bulk_of(s));
-    total.add(s);
+    Whole w;
+    for (int k = 0; k < strips_; ++k) {
+      add_strip(w, at(b, k));
+      add_strip(total, at(b, k));
+    }
+    per_block.push_back(bulk_of(w));
   }
   const Bulk pooled = bulk_of(total);
   std::map<std::string, ScalarWithError> out;

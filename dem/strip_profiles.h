@@ -58,7 +58,13 @@ class StripProfiles {
   struct Values {
     double phi, vx, sxx, sxy, syy, dvx, dvy, dv, count;
   };
-  static Values values(const Sums& s, double strip_area);
+  struct Kinetic {
+    double xx = 0, xy = 0, yy = 0;  ///< sum m dv_a dv_b about the mean velocity of the strip
+  };
+  static Kinetic kinetic(const Sums& s);
+  /// Values of pooled sums; `kinetic_override`: the kinetic sums to use instead of those of `s`
+  /// (whole cell: the sum of the strips' own fluctuations, not the variance of the mean flow).
+  static Values values(const Sums& s, const Kinetic* kinetic_override = nullptr);
   Sums& at(int block, int strip) { return sums_[std::size_t(block) * strips_ + strip]; }
   const Sums& at(int block, int strip) const { return sums_[std::size_t(block) * strips_ + strip]; }
 

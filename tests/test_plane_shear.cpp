@@ -74,4 +74,13 @@ TEST_CASE("a short run produces every profile with error bars and counts", "[pla
   CHECK(data.bulk.at("mu").err > 0);
   CHECK(data.stats.grains > 100);
   CHECK(data.msd.t.size() > 10);
+  // the whole-cell stress is the mean of the strip stresses (equal strips): in particular the
+  // kinetic part counts fluctuations about each strip's mean flow, not the shear flow itself
+  for (const char* name : {"sigma_xx", "sigma_xy", "sigma_yy"}) {
+    double mean = 0;
+    for (double v : data.profiles.columns.at(name).value) mean += v;
+    mean /= double(data.profiles.y.size());
+    INFO(name);
+    CHECK(data.bulk.at(name).value == Approx(mean).epsilon(1e-9));
+  }
 }
