@@ -237,11 +237,13 @@ std::map<std::string, ScalarWithError> StripProfiles::bulk(double) const {
   std::vector<Bulk> per_block;
   for (int b : used) {
     Whole w;
-    for (int k = 0; k < strips_; ++k) {
-      add_strip(w, at(b, k));
-      add_strip(total, at(b, k));
-    }
+    for (int k = 0; k < strips_; ++k) add_strip(w, at(b, k));
     per_block.push_back(bulk_of(w));
+  }
+  for (int k = 0; k < strips_; ++k) {  // pooled: each strip over all blocks, as the profiles
+    Sums strip;
+    for (int b : used) strip.add(at(b, k));
+    add_strip(total, strip);
   }
   const Bulk pooled = bulk_of(total);
   std::map<std::string, ScalarWithError> out;
