@@ -5,7 +5,8 @@
 //
 // Boundary is a compile-time policy (lees_edwards.h for PS). The engine knows no geometry beyond
 // it: pressure control, drives and measurements live in the drivers (plane_shear.h).
-// Threads: one parallel region per step. The list rows are split evenly by pairs; thread 0 sums
+// Threads: two parallel regions per step (drift; forces + kick), the list rebuild between them
+// parallel on its own. The list rows are split evenly by pairs; thread 0 sums
 // forces into the grains' arrays, every other thread into its own buffer, reduced in a fixed
 // order, so a run is reproducible for a given seed and thread count.
 //
@@ -59,14 +60,7 @@ class Engine {
     displacement_y_.assign(grains.size(), 0.0);
     rebuild(false);
     prepare_buffers();
-#pragma omp parallel num_threads(threads_)
-    {
-      const int t = omp_get_thread_num();
-      forces_part<false>(t);
-#pragma omp barrier
-      reduce_part(t, false);
-    }
-    collect_sums<false>();
+    forces_and_kick<false>(false);
   }
 
   /// One velocity-Verlet step. `y_scale` rescales all y (and must match the change of
@@ -81,14 +75,7 @@ class Engine {
     for (double m : max_d2_) max_displacement2_ = std::max(max_displacement2_, m);
     time_since_build_ += dt;
     if (rebuild_needed()) rebuild(true);  // parallel inside
-#pragma omp parallel num_threads(threads_)
-    {
-      const int t = omp_get_thread_num();
-      forces_part<kRecord>(t);
-#pragma omp barrier
-      reduce_part(t, true);
-    }
-    collect_sums<kRecord>();
+    forces_and_kick<kRecord>(true);
   }
 
   /// Kinetic energy, translational and rotational.
@@ -107,9 +94,8 @@ class Engine {
         list.cell_order().size() == grains.size()) {
       order = list.cell_order();
       grains.permute(order);
-      permute_vector(displacement_x_, order);
-      permute_vector(displacement_y_, order);
-      if (vx_end_.size() == order.size()) permute_vector(vx_end_, order), permute_vector(vy_end_, order);
+      for (auto* v : {&displacement_x_, &displacement_y_, &vx_end_, &vy_end_})
+        if (v->size() == order.size()) permute_by(*v, order);
     }
     list.build(grains.x, grains.y, grains.radius, box.images(), skin, order, threads_);
     row_bounds_ = list.balanced_rows(threads_);
@@ -128,20 +114,28 @@ class Engine {
     return {n * std::size_t(t) / std::size_t(threads_), n * std::size_t(t + 1) / std::size_t(threads_)};
   }
 
-  template <class V>
-  static void permute_vector(V& v, const std::vector<std::uint32_t>& order) {
-    V old = v;
-    for (std::size_t k = 0; k < order.size(); ++k) v[k] = old[order[k]];
+  /// Contact forces of the current state, reduced over threads; then (kick) the second half kick.
+  template <bool kRecord>
+  void forces_and_kick(bool kick) {
+#pragma omp parallel num_threads(threads_)
+    {
+      const int t = omp_get_thread_num();
+      forces_part<kRecord>(t);
+#pragma omp barrier
+      reduce_part(t, kick);
+    }
+    collect_sums<kRecord>();
   }
 
+  /// Size the per-thread buffers for the current grain count (a no-op once sized).
   void prepare_buffers() {
     const std::size_t n = grains.size();
+    if (vx_end_.size() == n && buffers_.size() == std::size_t(threads_)) return;
     buffers_.resize(std::size_t(threads_));
-    extra_.resize(std::size_t(threads_ > 1 ? threads_ - 1 : 0) * 3);
-    for (auto& e : extra_) e.resize(n);
+    extra_.assign(std::size_t(threads_ - 1) * 3, std::vector<double>(n, 0.0));
     max_d2_.assign(std::size_t(threads_), 0.0);
-    if (vx_end_.size() != n) vx_end_ = grains.vx, vy_end_ = grains.vy;
     kinetic_.assign(std::size_t(threads_), 0.0);
+    vx_end_ = grains.vx, vy_end_ = grains.vy;
   }
 
   void kick_drift_part(int t, double y_scale) {
@@ -196,7 +190,10 @@ class Engine {
         g.fy[i] += extra_[e + 1][i];
         g.torque[i] += extra_[e + 2][i];
       }
-    if (!kick) return;
+    if (!kick) {
+      kinetic_[std::size_t(t)] = 0;
+      return;
+    }
     const double half = 0.5 * dt;
     double k = 0;
     for (std::size_t i = lo; i < hi; ++i) {

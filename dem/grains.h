@@ -39,17 +39,22 @@ struct Grains {
   }
 
   /// Reorder all arrays so that new index k holds old grain order[k].
-  void permute(const std::vector<std::uint32_t>& order) {
-    auto apply = [&](auto& v) {
-      auto old = v;
-      for (std::size_t k = 0; k < order.size(); ++k) v[k] = old[order[k]];
-    };
-    for (auto* v : {&x, &y, &vx, &vy, &omega, &fx, &fy, &torque, &radius, &mass, &inv_mass,
-                    &inv_inertia})
-      apply(*v);
-    apply(image_y);
-    apply(id);
-  }
+  void permute(const std::vector<std::uint32_t>& order);
 };
+
+/// Reorder a per-grain array: new index k holds old element order[k].
+template <class V>
+void permute_by(V& v, const std::vector<std::uint32_t>& order) {
+  V old = v;
+  for (std::size_t k = 0; k < order.size(); ++k) v[k] = old[order[k]];
+}
+
+inline void Grains::permute(const std::vector<std::uint32_t>& order) {
+  for (auto* v : {&x, &y, &vx, &vy, &omega, &fx, &fy, &torque, &radius, &mass, &inv_mass,
+                  &inv_inertia})
+    permute_by(*v, order);
+  permute_by(image_y, order);
+  permute_by(id, order);
+}
 
 }  // namespace nlgran::dem

@@ -55,7 +55,6 @@ void NeighborList::build(const std::vector<double>& x, const std::vector<double>
   }
 
   row_start.assign(n + 1, 0);
-  const double half_h = 0.5 * box.height;
   threads = std::max(1, threads);
   part_partner_.resize(std::size_t(threads));
   auto search = [&](int t) {
@@ -84,11 +83,7 @@ void NeighborList::build(const std::vector<double>& x, const std::vector<double>
             const std::uint32_t j = cell_order_[k];
             if (j <= i) continue;
             double dx = x[i] - x[j], dy = y[i] - y[j];
-            if (box.periodic_y) {
-              if (dy > half_h) dy -= box.height, dx -= box.x_shift_above;
-              else if (dy < -half_h) dy += box.height, dx += box.x_shift_above;
-            }
-            dx -= box.length * std::nearbyint(dx / box.length);
+            box.minimum_image(dx, dy);
             const double reach = radius[i] + radius[j] + skin;
             if (dx * dx + dy * dy < reach * reach) out.push_back(j);
           }

@@ -3,6 +3,7 @@
 // listed pair. Half list: each pair once, as (i, j) with i < j, partners of a row sorted.
 // A pair is listed when |x_i - x_j| < a_i + a_j + skin (minimum image). The history of every
 // pair that stays listed is carried across rebuilds, including reorderings of the grains.
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -16,6 +17,15 @@ struct BoxImages {
   double height = 0;
   bool periodic_y = false;
   double x_shift_above = 0;
+
+  /// Minimum image of a pair separation (the same images as the boundary policies use).
+  void minimum_image(double& dx, double& dy) const {
+    if (periodic_y) {
+      if (dy > 0.5 * height) dy -= height, dx -= x_shift_above;
+      else if (dy < -0.5 * height) dy += height, dx += x_shift_above;
+    }
+    dx -= length * std::nearbyint(dx / length);
+  }
 };
 
 class NeighborList {

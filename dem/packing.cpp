@@ -43,8 +43,7 @@ void generate_loose_packing(const PackingRequest& req, std::mt19937_64& rng, Gra
       for (std::uint32_t k = list.row_start[i]; k < list.row_start[i + 1]; ++k) {
         const std::uint32_t j = list.partner[k];
         double dx = grains.x[i] - grains.x[j], dy = grains.y[i] - grains.y[j];
-        if (req.periodic_y) dy -= req.height * std::nearbyint(dy / req.height);
-        dx -= req.length * std::nearbyint(dx / req.length);
+        box.minimum_image(dx, dy);
         const double r = std::sqrt(dx * dx + dy * dy);
         const double overlap = scaled[i] + scaled[j] - r;
         if (overlap <= 0) continue;

@@ -167,10 +167,11 @@ RunData PlaneShear::run(const ProgressCallback& progress) {
   auto msd_events = [&](std::int64_t k) {
     if (msd.next_step() != k) return;
     const auto& g = engine_.grains;
-    const double h = engine_.box.height, w = h / strips;
+    const double h = engine_.box.height;
+    const StripGrid grid{0.0, h / strips, strips, true};
     for (std::size_t i = 0; i < n; ++i) {
       y_unwrapped[g.id[i]] = g.y[i] + double(g.image_y[i]) * h;
-      strip_of[g.id[i]] = std::min(strips - 1, int(g.y[i] / w));
+      strip_of[g.id[i]] = grid.index(g.y[i]);
     }
     msd.process(k, y_unwrapped, strip_of);
   };
@@ -210,7 +211,7 @@ RunData PlaneShear::run(const ProgressCallback& progress) {
   const double mean_height = height_samples ? height_sum / double(height_samples) : engine_.box.height;
   const StripGrid mean_grid{0.0, mean_height / strips, strips, true};
   data.profiles = profiles.profiles(mean_grid, shear_rate_ * mean_height);
-  data.bulk = profiles.bulk(mean_height);
+  data.bulk = profiles.bulk();
   data.msd = msd.table();
 
   const std::size_t lags = data.msd.t.size();

@@ -13,7 +13,6 @@ double disk_area_below(double u, double yc, double a) {
          0.5 * units::pi * a * a;
 }
 
-int wrap_index(int k, int n) { return ((k % n) + n) % n; }
 
 double mean_of(const std::vector<double>& v) {
   double s = 0;
@@ -51,12 +50,10 @@ void StripProfiles::add_sample(int block, const StripGrid& grid, const Grains& g
   mean_width_sum_ += w;
   mean_width_samples_ += 1;
 
-  auto strip_of = [&](double y) { return int(std::floor((y - grid.y0) / w)); };
   for (std::size_t i = 0; i < g.size(); ++i) {
     const double yi = g.y[i], a = g.radius[i];
-    int k = strip_of(yi);
-    if (grid.periodic) k = wrap_index(k, n);
-    if (k >= 0 && k < n) {
+    const int k = grid.index(yi);
+    if (k >= 0) {
       Sums& s = at(block, k);
       const double vx = g.vx[i], vy = g.vy[i], m = g.mass[i];
       s.n += 1, s.sy += yi, s.syy += yi * yi;
@@ -66,10 +63,10 @@ void StripProfiles::add_sample(int block, const StripGrid& grid, const Grains& g
       s.mvxvx += m * vx * vx, s.mvxvy += m * vx * vy, s.mvyvy += m * vy * vy;
     }
     // area pieces
-    const int k_lo = strip_of(yi - a), k_hi = strip_of(yi + a);
+    const int k_lo = grid.raw_index(yi - a), k_hi = grid.raw_index(yi + a);
     for (int kk = k_lo; kk <= k_hi; ++kk) {
-      const int kw = grid.periodic ? wrap_index(kk, n) : kk;
-      if (kw < 0 || kw >= n) continue;
+      const int kw = grid.fold(kk);
+      if (kw < 0) continue;
       const double lo = grid.y0 + kk * w, hi = lo + w;
       at(block, kw).area += disk_area_below(hi, yi, a) - disk_area_below(lo, yi, a);
     }
@@ -80,10 +77,10 @@ void StripProfiles::add_sample(int block, const StripGrid& grid, const Grains& g
     const double y_j = y_i - c.ly;  // image of j as seen from i
     const double lo = std::min(y_i, y_j), hi = std::max(y_i, y_j);
     const double cxx = c.fx * c.lx, cxy = c.fx * c.ly, cyy = c.fy * c.ly;
-    const int k_lo = strip_of(lo), k_hi = strip_of(hi);
+    const int k_lo = grid.raw_index(lo), k_hi = grid.raw_index(hi);
     for (int kk = k_lo; kk <= k_hi; ++kk) {
-      const int kw = grid.periodic ? wrap_index(kk, n) : kk;
-      if (kw < 0 || kw >= n) continue;
+      const int kw = grid.fold(kk);
+      if (kw < 0) continue;
       double frac = 1.0;
       if (k_hi > k_lo) {
         const double s_lo = std::max(lo, grid.y0 + kk * w), s_hi = std::min(hi, grid.y0 + (kk + 1) * w);
@@ -161,10 +158,11 @@ ProfileTable StripProfiles::profiles(const StripGrid& grid, std::optional<double
     pooled[std::size_t(k)] = values(total);
   }
 
+  const StripGrid ring{grid.y0, w, n, true};  // the strips seen through the periodic boundary
   auto shear_rate_of = [&](const std::vector<Values>& v, int k) {
     auto vx_at = [&](int kk) {
       if (!velocity_jump) return v[std::size_t(kk)].vx;
-      const int kw = wrap_index(kk, n);
+      const int kw = ring.fold(kk);
       return v[std::size_t(kw)].vx + (kk >= n ? *velocity_jump : kk < 0 ? -*velocity_jump : 0.0);
     };
     if (velocity_jump || (k > 0 && k < n - 1)) return (vx_at(k + 1) - vx_at(k - 1)) / (2 * w);
@@ -205,7 +203,7 @@ ProfileTable StripProfiles::profiles(const StripGrid& grid, std::optional<double
   return table;
 }
 
-std::map<std::string, ScalarWithError> StripProfiles::bulk(double) const {
+std::map<std::string, ScalarWithError> StripProfiles::bulk() const {
   std::vector<int> used;
   for (int b = 0; b < blocks_; ++b)
     if (at(b, 0).samples > 0) used.push_back(b);

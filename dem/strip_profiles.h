@@ -12,6 +12,7 @@
 // Error bars: the measurement is cut into blocks in time; err = std(block values)/sqrt(blocks).
 // Shear rate: central difference of the pooled vx profile, (vx[k+1] - vx[k-1]) / (2 w); one-sided
 // at open ends; across a Lees-Edwards boundary the image velocity jump is added.
+#include <cmath>
 #include <optional>
 #include <vector>
 
@@ -26,6 +27,16 @@ struct StripGrid {
   double width = 1;  ///< strip width
   int count = 0;
   bool periodic = false;  ///< PS: strips wrap in y (height = count * width)
+
+  /// Unwrapped index of the strip holding y (may be < 0 or >= count).
+  int raw_index(double y) const { return int(std::floor((y - y0) / width)); }
+  /// Index of a raw index in the grid: wrapped if periodic, else -1 outside.
+  int fold(int k) const {
+    if (periodic) return ((k % count) + count) % count;
+    return k >= 0 && k < count ? k : -1;
+  }
+  /// Strip of y, or -1 outside a non-periodic grid.
+  int index(double y) const { return fold(raw_index(y)); }
 };
 
 class StripProfiles {
@@ -42,7 +53,7 @@ class StripProfiles {
 
   /// Whole-cell values (PS): mu, inertial_number (shear rate from the regression slope of v_x on
   /// y over all grains), phi, dv, sigma_*.
-  std::map<std::string, ScalarWithError> bulk(double cell_height) const;
+  std::map<std::string, ScalarWithError> bulk() const;
 
   int blocks_with_data() const;
 
