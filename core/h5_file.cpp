@@ -10,22 +10,20 @@ struct Silence {
 };
 void silence() { static Silence s; }
 
-struct Space {
+/// Closes an HDF5 id with `Close` at scope exit.
+template <herr_t (*Close)(hid_t)>
+struct Owned {
   hid_t id;
-  ~Space() { if (id >= 0) H5Sclose(id); }
+  Owned(const Owned&) = delete;
+  Owned& operator=(const Owned&) = delete;
+  ~Owned() {
+    if (id >= 0) Close(id);
+  }
 };
-struct Type {
-  hid_t id;
-  ~Type() { if (id >= 0) H5Tclose(id); }
-};
-struct Attr {
-  hid_t id;
-  ~Attr() { if (id >= 0) H5Aclose(id); }
-};
-struct Set {
-  hid_t id;
-  ~Set() { if (id >= 0) H5Dclose(id); }
-};
+using Space = Owned<H5Sclose>;
+using Type = Owned<H5Tclose>;
+using Attr = Owned<H5Aclose>;
+using Set = Owned<H5Dclose>;
 }  // namespace
 
 Handle& Handle::operator=(Handle&& o) noexcept {

@@ -13,14 +13,11 @@ namespace nlgran::units {
 
 constexpr double pi = 3.14159265358979323846;
 
-/// Mass of a disk of diameter `diameter` (2D density 1).
-inline double disk_mass(double diameter) { return pi * diameter * diameter / 4.0; }  // rho = 1
+/// Area of a disk of diameter `diameter`.
+inline double disk_area(double diameter) { return pi * diameter * diameter / 4.0; }
+/// Mass of a disk (2D density rho = 1: mass = area).
+inline double disk_mass(double diameter) { return disk_area(diameter); }
 /// Moment of inertia of a uniform disk about its centre.
 inline double disk_inertia(double diameter) { return disk_mass(diameter) * diameter * diameter / 8.0; }
 
-}  // namespace nlgran::units
-
-namespace nlgran::units {
-/// Area of a disk of diameter `diameter`.
-inline double disk_area(double diameter) { return pi * diameter * diameter / 4.0; }
 }  // namespace nlgran::units

@@ -1,10 +1,12 @@
 #pragma once
 // Small engines for the tests: a few grains in a large Lees-Edwards box (zero shear unless set).
+#include <random>
 #include <vector>
 
 #include "core/scene.h"
 #include "dem/engine.h"
 #include "dem/lees_edwards.h"
+#include "dem/packing.h"
 
 namespace nlgran::test {
 
@@ -29,6 +31,25 @@ inline dem::Engine<dem::LeesEdwardsBox> make_engine(const std::vector<GrainInit>
   }
   e.initialise();
   return e;
+}
+
+/// A loose random packing of the paper's polydispersity in a periodic box of side `side`, with
+/// Gaussian velocities of standard deviation `speed` (and spins, when `spin`).
+inline std::vector<GrainInit> random_gas(std::uint64_t seed, double side, double packing_fraction,
+                                         double speed, bool spin) {
+  std::mt19937_64 rng(seed);
+  dem::Grains g;
+  dem::PackingRequest req;
+  req.length = req.height = side;
+  req.packing_fraction = packing_fraction;
+  dem::generate_loose_packing(req, rng, g);
+  std::normal_distribution<double> normal(0, speed);
+  std::vector<GrainInit> init;
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    const double vx = normal(rng), vy = normal(rng);
+    init.push_back({g.x[i], g.y[i], vx, vy, spin ? normal(rng) : 0.0, 2 * g.radius[i]});
+  }
+  return init;
 }
 
 }  // namespace nlgran::test

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <random>
 
-#include "dem/packing.h"
 #include "engine_fixture.h"
 
 using nlgran::GrainParams;
@@ -92,17 +91,7 @@ double energy_drift(double dt_fraction) {
   m.restitution = 1.0;
   m.friction = 0.0;
   m.stiffness = 1000;
-  std::mt19937_64 rng(7);
-  nlgran::dem::Grains g;
-  nlgran::dem::PackingRequest req;
-  req.length = req.height = 12;
-  req.packing_fraction = 0.6;
-  nlgran::dem::generate_loose_packing(req, rng, g);
-  std::normal_distribution<double> normal(0, 0.3);
-  std::vector<nlgran::test::GrainInit> init;
-  for (std::size_t i = 0; i < g.size(); ++i)
-    init.push_back({g.x[i], g.y[i], normal(rng), normal(rng), 0, 2 * g.radius[i]});
-  auto eng = make_engine(init, m, dt_fraction, 12);
+  auto eng = make_engine(nlgran::test::random_gas(7, 12, 0.6, 0.3, false), m, dt_fraction, 12);
   const double e0 = eng.kinetic_energy();
   const double t_end = 4.0;
   const int steps = int(std::lround(t_end / eng.dt));
@@ -135,17 +124,7 @@ TEST_CASE("energy is conserved at e = 1 and mu_g = 0 to second order in dt", "[c
 
 TEST_CASE("linear momentum is conserved by dissipative frictional contacts", "[contact]") {
   GrainParams m;  // paper material: e = 0.5, mu_g = 0.5
-  std::mt19937_64 rng(3);
-  nlgran::dem::Grains g;
-  nlgran::dem::PackingRequest req;
-  req.length = req.height = 12;
-  req.packing_fraction = 0.75;
-  nlgran::dem::generate_loose_packing(req, rng, g);
-  std::normal_distribution<double> normal(0, 0.3);
-  std::vector<nlgran::test::GrainInit> init;
-  for (std::size_t i = 0; i < g.size(); ++i)
-    init.push_back({g.x[i], g.y[i], normal(rng), normal(rng), normal(rng), 2 * g.radius[i]});
-  auto eng = make_engine(init, m, 0.02, 12, 2);
+  auto eng = make_engine(nlgran::test::random_gas(3, 12, 0.75, 0.3, true), m, 0.02, 12, 2);
   auto momentum = [&] {
     double px = 0, py = 0;
     for (std::size_t i = 0; i < eng.grains.size(); ++i)
