@@ -14,6 +14,17 @@ int main(int argc, char** argv) {
   nlgran::apps::Action action;
   nlgran::apps::add_run_command(app, action);
   nlgran::apps::add_fit_local_command(app, action);
+  std::string names;
+  bool known = false;
+  for (const CLI::App* sub : app.get_subcommands({})) {
+    names += (names.empty() ? "" : ", ") + sub->get_name();
+    known = known || (argc > 1 && sub->get_name() == argv[1]);
+  }
+  if (argc > 1 && argv[1][0] != '-' && !known) {
+    std::fprintf(stderr, "nlgran: error: unknown command '%s' (commands: %s; see nlgran --help)\n",
+                 argv[1], names.c_str());
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

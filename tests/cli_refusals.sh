@@ -24,6 +24,6 @@ check walled "cannot be run yet" run "$data/psg_quick.toml" -o "$work/run.h5" --
 check broken "invalid TOML" run "$data/broken.toml" -o "$work/run.h5" --quiet
 check missing_file "File does not exist" run "$data/does_not_exist.toml" -o "$work/run.h5"
 check bad_threads "not in range 1 to 1024" run "$data/misspelt.toml" -o "$work/run.h5" --threads 0
-check unknown_command "" frobnicate
+check unknown_command "unknown command 'frobnicate'" frobnicate
 check fit_not_hdf5 "not an HDF5 file" fit-local "$data/misspelt.toml" "$data/broken.toml"
 exit $fail
