@@ -43,7 +43,7 @@ double PlaneShear::pressure_scale(double tau) const {
   return 1.0 + d;
 }
 
-void PlaneShear::step_measure(bool record) {
+void PlaneShear::pressure_controlled_step(bool record) {
   const double tau = shearing_ ? kShearPressureTime : kCompactionPressureTime;
   const double s = pressure_scale(tau);
   auto& box = engine_.box;
@@ -86,7 +86,7 @@ void PlaneShear::prepare() {
   for (int window = 0; window < 400 && calm_windows < 10; ++window) {
     double sum = 0;
     for (std::int64_t k = 0; k < per_window; ++k) {
-      step_measure(false);
+      pressure_controlled_step(false);
       sum += normal_stress();
     }
     const double mean = sum / double(per_window);
@@ -110,7 +110,7 @@ void PlaneShear::start_shear() {
 void PlaneShear::shear_steps(std::int64_t steps) {
   prepare();
   start_shear();
-  for (std::int64_t k = 0; k < steps; ++k) step_measure(false);
+  for (std::int64_t k = 0; k < steps; ++k) pressure_controlled_step(false);
 }
 
 RunData PlaneShear::run(const ProgressCallback& progress) {
@@ -143,7 +143,7 @@ RunData PlaneShear::run(const ProgressCallback& progress) {
   // fraction of work: compaction counted as done once finished
   const double total_steps = double(steps_done_ + warm_steps + meas_steps);
   for (std::int64_t k = 0; k < warm_steps; ++k) {
-    step_measure(false);
+    pressure_controlled_step(false);
     if ((k & 255) == 0) report("warmup", double(steps_done_) / total_steps, false);
   }
 
@@ -184,7 +184,7 @@ RunData PlaneShear::run(const ProgressCallback& progress) {
   msd_events(0);
   for (std::int64_t k = 1; k <= meas_steps; ++k) {
     const bool sample = k % sample_every == 0;
-    step_measure(sample);
+    pressure_controlled_step(sample);
     if (sample) {
       const auto& box = engine_.box;
       const StripGrid grid{0.0, box.height / strips, strips, true};

@@ -5,7 +5,7 @@
 // Pressure control (affine): dH/dt = H (sigma_yy - P_w) / (E tau_p), sigma_yy the instantaneous
 // contact + kinetic stress, E = stiffness; positions rescaled with H. It has no steady bias: H is
 // bounded, so the time average of sigma_yy - P_w vanishes. tau_p = 1 t_i in shear, 0.2 t_i in the
-// compaction.
+// compaction; the relative change of H per step is capped at 1e-4.
 // Phases: loose packing at box.packing_fraction -> compaction under P_w without shear (until the
 // pressure has stayed within 2% of P_w for 10 t_i, at most 400 t_i) -> shear warm-up (affine
 // velocity profile imposed at its start) -> measurement (strip profiles every sample_interval,
@@ -42,7 +42,8 @@ class PlaneShear {
 
  private:
   double pressure_scale(double tau) const;
-  void step_measure(bool record);
+  /// One engine step with the pressure control; `record`: keep the contacts for a sample.
+  void pressure_controlled_step(bool record);
 
   Scene scene_;
   Engine<LeesEdwardsBox> engine_;

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Validation (ctest -L validation): the PS series of issue 2 (P_w/E = 1e-3, H = L = 40,
 # I = 0.005 ... 0.2). Each run must reproduce the imposed I within 2% and <sigma_yy> = P_w within
-# 1%; then mu(I) is fitted by mu_s + b I (nlgran fit-local). About 15 minutes on 2 cores.
+# 1%; then mu(I) is fitted by mu_s + b I (nlgran fit-local). About 8 minutes (470 s on one core).
 set -eu
 nlgran=$1
 scenes=$2
