@@ -18,6 +18,7 @@ find_package(HDF5 REQUIRED COMPONENTS C CXX)
 find_package(OpenMP REQUIRED)
 find_package(tomlplusplus 3 REQUIRED)
 find_package(CLI11 2 REQUIRED)
+find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode kinsol)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(NLGRAN_NATIVE)
@@ -30,6 +31,7 @@ add_library(nlgran_core
   core/scene.cpp
   core/h5_file.cpp
   core/run_file.cpp
+  core/prediction_file.cpp
   core/json_writer.cpp)
 target_include_directories(nlgran_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(nlgran_core PUBLIC NLGRAN_VERSION="${PROJECT_VERSION}")
@@ -48,13 +50,27 @@ add_library(nlgran_dem
 target_include_directories(nlgran_dem PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(nlgran_dem PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen)
 
+# continuum: the local law, non-local fluidity (steady; dynamic with SUNDIALS) and scaling models
+add_library(nlgran_continuum
+  continuum/grid.cpp
+  continuum/stress_profile.cpp
+  continuum/m_matrix_tridiagonal.cpp
+  continuum/fluidity_steady.cpp
+  continuum/fluidity_dynamic.cpp
+  continuum/scaling_model.cpp
+  continuum/predict.cpp
+  continuum/convergence.cpp)
+target_include_directories(nlgran_continuum PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(nlgran_continuum PUBLIC SUNDIALS::cvode SUNDIALS::kinsol)
+
 add_executable(nlgran
   apps/main.cpp
   apps/cmd_run.cpp
   apps/cmd_fit_local.cpp
+  apps/cmd_predict.cpp
   apps/progress_line.cpp)
 target_include_directories(nlgran PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(nlgran PRIVATE nlgran_dem nlgran_core CLI11::CLI11)
+target_link_libraries(nlgran PRIVATE nlgran_dem nlgran_continuum nlgran_core CLI11::CLI11)
 
 if(NLGRAN_BUILD_TESTS)
   enable_testing()

@@ -1,8 +1,8 @@
 // nlgran fit-local RUN.h5... [-o FIT.json]: mu_s and b of mu = mu_s + b I from PS runs.
 #include <cstdio>
-#include <fstream>
 
 #include "apps/commands.h"
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/json_writer.h"
 #include "core/run_file.h"
@@ -56,12 +56,7 @@ int fit_local_command(const FitOptions& o) {
     }
     j.end_object();
     j.end_object();
-    const std::string tmp = o.output + ".tmp";
-    std::ofstream f(tmp);
-    if (!f) throw InputError(o.output + ": cannot write");
-    f << j.str();
-    f.close();
-    if (!f || std::rename(tmp.c_str(), o.output.c_str()) != 0) throw InputError(o.output + ": cannot write");
+    write_text_file(o.output, "fit", j.str());
   }
   return 0;
 }

@@ -1,4 +1,4 @@
-// nlgran: one program for run / fit-local (predict / compare / demo follow).
+// nlgran: one program for run / predict / fit-local (compare / demo follow).
 #include <cstdio>
 #include <exception>
 
@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   nlgran::apps::Action action;
   nlgran::apps::add_run_command(app, action);
+  nlgran::apps::add_predict_command(app, action);
   nlgran::apps::add_fit_local_command(app, action);
   std::string names;
   bool known = false;

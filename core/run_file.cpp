@@ -1,17 +1,13 @@
 #include "core/run_file.h"
 
-#include <unistd.h>
-
-#include <cstdio>
-
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/h5_file.h"
 
 namespace nlgran {
 
 void write_run_file(const std::string& path, const Scene& scene, const RunData& data) {
-  const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
-  try {
+  write_atomically(path, "run file", [&](const std::string& tmp) {
     h5::Handle f = h5::create_file(tmp);
     f.attribute("format", std::string(kRunFormat));
     f.attribute("geometry", geometry_key(scene.geometry));
@@ -64,14 +60,7 @@ void write_run_file(const std::string& path, const Scene& scene, const RunData& 
       h5::Handle s = f.group("series");
       for (const auto& [name, v] : data.series) s.write(name, v);
     }
-  } catch (...) {
-    std::remove(tmp.c_str());
-    throw;
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw InputError(path + ": cannot write the run file (rename failed)");
-  }
+  });
 }
 
 RunFile read_run_file(const std::string& path) {
@@ -98,7 +87,7 @@ RunFile read_run_file(const std::string& path) {
     h5::Handle p = f.open_group("profiles");
     d.profiles.y = p.read_doubles("y");
     for (const auto& name : p.children()) {
-      if (name == "y" || name.size() > 4 && (name.substr(name.size() - 4) == "_err")) continue;
+      if (name == "y" || (name.size() > 4 && name.substr(name.size() - 4) == "_err")) continue;
       if (name.size() > 6 && name.substr(name.size() - 6) == "_count") continue;
       ProfileColumn col;
       col.value = p.read_doubles(name);

@@ -6,8 +6,12 @@ add_executable(nlgran_tests
   test_plane_shear.cpp
   test_msd.cpp
   test_local_law_fit.cpp
-  test_run_file.cpp)
-target_link_libraries(nlgran_tests PRIVATE nlgran_dem nlgran_core Catch2::Catch2)
+  test_run_file.cpp
+  test_fluidity_steady.cpp
+  test_fluidity_dynamic.cpp
+  test_scaling_model.cpp
+  test_predict.cpp)
+target_link_libraries(nlgran_tests PRIVATE nlgran_dem nlgran_continuum nlgran_core Catch2::Catch2)
 catch_discover_tests(nlgran_tests)
 
 # The command line: bad input gives one line, a non-zero exit and no output file.

@@ -1,0 +1,166 @@
+// nlgran predict SCENE.toml [--from RUN.h5] [--models ...] [--grid N] [--convergence] -o PRED.h5
+// The continuum models on the stress of a DEM run (dem-stress) or of the scene's statics
+// (scene-stress), written to a prediction file (DESIGN 2.3).
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "apps/commands.h"
+#include "continuum/convergence.h"
+#include "continuum/predict.h"
+#include "core/error.h"
+#include "core/prediction_file.h"
+#include "core/run_file.h"
+
+namespace nlgran::apps {
+
+namespace {
+struct PredictCliOptions {
+  std::string scene, from, output;
+  std::vector<std::string> models;
+  int grid = 0;
+  bool convergence = false, quiet = false;
+  double transient = 0;
+};
+
+// The stress measured in a run, on a uniform grid spanning its strips (edges of the first and
+// last strip); dv on the same nodes when the run has it.
+struct RunStress {
+  continuum::Grid grid;
+  continuum::StressProfile stress;
+  std::vector<double> dv;
+};
+
+RunStress stress_of_run(const RunFile& run, const Scene& scene, int cells) {
+  const ProfileTable& p = run.data.profiles;
+  for (const char* key : {"sigma_xy", "sigma_yy"})
+    if (!p.columns.count(key)) throw InputError(run.path + ": missing dataset /profiles/" + std::string(key));
+  if (p.y.size() < 2) throw InputError(run.path + ": /profiles/y has fewer than 2 strips");
+  continuum::StressProfile measured;
+  try {
+    measured = continuum::stress_from_strips(p.y, p.columns.at("sigma_xy").value, p.columns.at("sigma_yy").value);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(run.path + ": /profiles: " + e.what());
+  }
+  const double w = p.y[1] - p.y[0];
+  double bottom = p.y.front() - 0.5 * w, top = p.y.back() + 0.5 * w;
+  if (scene.geometry != Geometry::plane_shear) bottom = std::max(bottom, 0.0);
+  RunStress out{continuum::Grid::uniform(bottom, top, cells), {}, {}};
+  out.stress = measured.on(out.grid);
+  if (p.columns.count("dv")) {
+    continuum::StressProfile dv = measured;  // reuse the interpolation: carry dv in `mu`
+    dv.y = p.y;
+    dv.mu = p.columns.at("dv").value;
+    dv.pressure.assign(p.y.size(), 1.0);
+    dv.shear_sign.assign(p.y.size(), 1.0);
+    out.dv = dv.on(out.grid).mu;
+  }
+  return out;
+}
+
+int predict_command(const PredictCliOptions& o) {
+  const Scene scene = read_scene(o.scene, SceneNeeds{false, true});
+  std::vector<continuum::Model> models;
+  for (const auto& name : o.models.empty() ? continuum::all_model_names() : o.models) {
+    try {
+      models.push_back(continuum::model_from_name(name));
+    } catch (const std::invalid_argument& e) {
+      throw InputError(std::string("--models: ") + e.what());
+    }
+  }
+  const int cells = o.grid > 0 ? o.grid : scene.model.grid;
+  continuum::PredictOptions popt;
+  if (o.transient > 0)
+    for (int k = 0; k < 48; ++k) popt.transient_times.push_back(o.transient * std::pow(10.0, -4.0 + 4.0 * k / 47));
+
+  RunFile run;
+  const bool from_run = !o.from.empty();
+  if (from_run) {
+    run = read_run_file(o.from);
+    if (run.geometry != geometry_key(scene.geometry))
+      throw InputError(o.from + ": geometry '" + run.geometry + "' differs from the scene's '" +
+                       geometry_key(scene.geometry) + "' (" + o.scene + ")");
+  }
+  auto predict_one = [&](continuum::Model m, int n) {
+    try {
+      if (from_run) {
+        const RunStress rs = stress_of_run(run, scene, n);
+        return continuum::predict_on_stress(m, rs.grid, rs.stress, scene.model, "dem-stress", popt,
+                                            rs.dv.empty() ? nullptr : &rs.dv);
+      }
+      return continuum::predict_from_scene(m, scene, n, popt);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(o.scene + ": model " + continuum::model_name(m) + ": " + e.what());
+    }
+  };
+  std::vector<ModelPrediction> predictions;
+  for (auto m : models) predictions.push_back(predict_one(m, cells));
+
+  std::vector<ConvergenceRow> convergence;
+  if (o.convergence) {
+    const std::vector<int> grids = {25, 50, 100, 200, 400, 800, 1600, 3200, 6400};
+    const bool analytic = !from_run && scene.geometry == Geometry::plane_shear;
+    const double imposed = scene.drive.inertial_number;  // PS statics: I uniform, P = 1
+    for (auto m : models) {
+      auto predict_grid = [&, m](int n) {
+        continuum::PredictOptions quiet_opt;
+        if (from_run) {
+          const RunStress rs = stress_of_run(run, scene, n);
+          return continuum::predict_on_stress(m, rs.grid, rs.stress, scene.model, "dem-stress", quiet_opt);
+        }
+        return continuum::predict_from_scene(m, scene, n, quiet_opt);
+      };
+      auto rows = continuum::convergence_study(
+          continuum::model_name(m), predict_grid,
+          analytic ? std::vector<int>(grids.begin(), grids.end() - 1) : grids,
+          analytic ? continuum::AnalyticShearRate([imposed](double) { return imposed; }) : nullptr);
+      convergence.insert(convergence.end(), rows.begin(), rows.end());
+    }
+  }
+  write_prediction_file(o.output, scene, from_run ? "dem-stress" : "scene-stress", o.from, predictions, convergence);
+
+  if (!o.quiet) {
+    std::printf("%s: %s stress, %d cells -> %s\n", scene.name.c_str(), from_run ? "DEM" : "scene", cells,
+                o.output.c_str());
+    std::printf("%-12s %12s %12s %12s %10s  %s\n", "model", "runtime_s", "I_min", "I_max", "residual", "status");
+    for (const auto& p : predictions) {
+      const auto [lo, hi] = std::minmax_element(p.inertial_number.begin(), p.inertial_number.end());
+      const double res = p.stats.count("residual") ? p.stats.at("residual") : 0.0;
+      std::printf("%-12s %12.3g %12.4g %12.4g %10.2g  %s", p.model.c_str(), p.runtime_seconds, *lo, *hi, res,
+                  p.status.c_str());
+      if (p.parameters.count("wall_shear_stress"))
+        std::printf("  (wall shear stress %.6g)", p.parameters.at("wall_shear_stress"));
+      std::printf("\n");
+    }
+    if (!convergence.empty()) {
+      std::printf("\nerror against run time (error: max |shear rate - reference| / max |reference|)\n");
+      std::printf("%-12s %8s %12s %12s %8s  %s\n", "model", "grid", "runtime_s", "error", "order", "reference");
+      for (const auto& r : convergence)
+        std::printf("%-12s %8d %12.3g %12.3g %8.2f  %s\n", r.model.c_str(), r.grid, r.runtime_seconds, r.error,
+                    r.order, r.reference.c_str());
+    }
+  }
+  return 0;
+}
+}  // namespace
+
+void add_predict_command(CLI::App& app, Action& action) {
+  auto opts = std::make_shared<PredictCliOptions>();
+  CLI::App* cmd = app.add_subcommand("predict", "Predict I(y), shear rate, v(y) and D(y) with the continuum models");
+  cmd->add_option("scene", opts->scene, "Scene file (TOML); its [model] table gives the parameters")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--from", opts->from, "Take the stress profiles mu(y), sigma_yy(y) from this run file")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--models", opts->models, "Comma-separated: local,ngf,ngf-dynamic,scaling (default: all)")
+      ->delimiter(',');
+  cmd->add_option("--grid", opts->grid, "Grid cells (default: model.grid of the scene)")->check(CLI::Range(2, 10000000));
+  cmd->add_flag("--convergence", opts->convergence, "Also tabulate error against run time on grids 25 ... 6400");
+  cmd->add_option("--transient", opts->transient, "ngf-dynamic: record g(y, t) at 48 log-spaced times up to T t_i")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("-o,--output", opts->output, "Prediction file (HDF5)")->required();
+  cmd->add_flag("-q,--quiet", opts->quiet, "Print nothing on success");
+  cmd->callback([opts, &action] { action = [opts] { return predict_command(*opts); }; });
+}
+
+}  // namespace nlgran::apps

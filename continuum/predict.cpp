@@ -1,0 +1,262 @@
+#include "continuum/predict.h"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "continuum/fluidity_steady.h"
+#include "continuum/scaling_model.h"
+
+namespace nlgran::continuum {
+
+Model model_from_name(const std::string& name) {
+  if (name == "local") return Model::local;
+  if (name == "ngf") return Model::ngf;
+  if (name == "ngf-dynamic") return Model::ngf_dynamic;
+  if (name == "scaling") return Model::scaling;
+  throw std::invalid_argument("unknown model '" + name + "' (allowed: local, ngf, ngf-dynamic, scaling)");
+}
+
+std::string model_name(Model m) {
+  switch (m) {
+    case Model::local: return "local";
+    case Model::ngf: return "ngf";
+    case Model::ngf_dynamic: return "ngf-dynamic";
+    case Model::scaling: return "scaling";
+  }
+  return "?";
+}
+
+const std::vector<std::string>& all_model_names() {
+  static const std::vector<std::string> names = {"local", "ngf", "ngf-dynamic", "scaling"};
+  return names;
+}
+
+namespace {
+
+FluidityParams fluidity_params(const ModelParams& p) { return {{p.mu_s, p.b}, p.A, p.t0}; }
+
+WallConditions wall_conditions(const ModelParams& p) {
+  const WallCondition w = WallCondition::from_key(p.wall_bc);
+  return {w, w};
+}
+
+void record_parameters(ModelPrediction& out, Model model, const ModelParams& p) {
+  out.parameters["mu_s"] = p.mu_s;
+  out.parameters["b"] = p.b;
+  out.parameters["diffusivity_coefficient"] = p.diffusivity_coefficient;
+  if (model == Model::ngf || model == Model::ngf_dynamic) {
+    out.parameters["A"] = p.A;
+    out.text_parameters["wall_bc"] = p.wall_bc;
+  }
+  if (model == Model::ngf_dynamic) out.parameters["t0"] = p.t0;
+  if (model == Model::scaling) {
+    out.parameters["scaling_A"] = p.scaling_A;
+    out.parameters["scaling_B"] = p.scaling_B;
+    out.parameters["mu_0"] = p.mu_s;
+    out.parameters["c_plus"] = 1.0 / p.b;
+  }
+}
+
+double flow_rate(const std::vector<double>& y, const std::vector<double>& shear_rate) {
+  double q = 0;
+  for (std::size_t i = 0; i + 1 < y.size(); ++i) q += 0.5 * (shear_rate[i] + shear_rate[i + 1]) * (y[i + 1] - y[i]);
+  return q;
+}
+
+}  // namespace
+
+ModelPrediction predict_on_stress(Model model, const Grid& grid, const StressProfile& stress, const ModelParams& p,
+                                  const std::string& mode, const PredictOptions& opt, const std::vector<double>* dv) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::size_t n = grid.nodes();
+  if (stress.size() != n) throw std::invalid_argument("stress profile and grid differ in size");
+  for (std::size_t i = 0; i < n; ++i)
+    if (!std::isfinite(stress.mu[i]) || !(stress.pressure[i] > 0) || !std::isfinite(stress.pressure[i]))
+      throw std::invalid_argument("stress at y = " + std::to_string(stress.y[i]) +
+                                  ": mu must be finite and the pressure finite and > 0");
+  ModelPrediction out;
+  out.model = model_name(model);
+  out.mode = mode;
+  out.y = grid.y();
+  out.mu = stress.mu;
+  out.pressure = stress.pressure;
+  out.shear_rate.assign(n, 0.0);
+  out.inertial_number.assign(n, 0.0);
+  record_parameters(out, model, p);
+  const LocalLaw law{p.mu_s, p.b};
+
+  auto take_fluidity = [&](const FluidityResult& r) {
+    out.fluidity = r.fluidity;
+    out.status = r.status;
+    out.converged = r.converged;
+    out.stats["steps"] = r.steps;
+    out.stats["newton_iterations"] = r.newton_iterations;
+    out.stats["jacobian_evaluations"] = r.jacobian_evaluations;
+    out.stats["residual_evaluations"] = r.residual_evaluations;
+    out.stats["residual"] = r.residual;
+    for (std::size_t i = 0; i < n; ++i) out.shear_rate[i] = stress.mu[i] * r.fluidity[i];
+  };
+  switch (model) {
+    case Model::local:
+      for (std::size_t i = 0; i < n; ++i) {
+        out.inertial_number[i] = law.inertial_number(stress.mu[i]);
+        out.shear_rate[i] = out.inertial_number[i] * std::sqrt(stress.pressure[i]);
+      }
+      break;
+    case Model::ngf: take_fluidity(solve_steady_fluidity(grid, stress, fluidity_params(p), wall_conditions(p))); break;
+    case Model::ngf_dynamic: {
+      const FluidityParams fp = fluidity_params(p);
+      const WallConditions walls = wall_conditions(p);
+      take_fluidity(solve_dynamic_steady(grid, stress, fp, walls, {}, opt.dynamic));
+      if (!opt.transient_times.empty()) {
+        // The transient from the local fluidity (plus a floor so that sub-yield layers start
+        // nonzero), in t0 units for the integrator.
+        std::vector<double> g0(n);
+        double gmax = 0;
+        for (std::size_t i = 0; i < n; ++i) gmax = std::max(gmax, law.fluidity(stress.mu[i], stress.pressure[i]));
+        for (std::size_t i = 0; i < n; ++i)
+          g0[i] = std::max(law.fluidity(stress.mu[i], stress.pressure[i]), 1e-3 * (gmax > 0 ? gmax : 1.0));
+        DynamicOptions d = opt.dynamic;
+        d.output_times.clear();
+        for (double t : opt.transient_times) d.output_times.push_back(t / p.t0);
+        FluidityTransient tr;
+        integrate_dynamic_fluidity(grid, stress, fp, walls, g0, d, false, &tr);
+        out.transient.t = tr.t;
+        out.transient.fluidity = tr.fluidity;
+      }
+      break;
+    }
+    case Model::scaling: {
+      const ScalingParams sp{p.mu_s, p.scaling_A, p.scaling_B, 1.0 / p.b};
+      const ScalingResult r = scaling_inertial_number(stress.y, stress.mu, sp);
+      out.status = r.status;
+      out.inertial_number = r.inertial_number;
+      for (std::size_t i = 0; i < n; ++i) out.shear_rate[i] = r.inertial_number[i] * std::sqrt(stress.pressure[i]);
+      out.stats["yield_points"] = double(r.yield_points.size());
+      for (std::size_t k = 0; k < r.yield_points.size(); ++k)
+        out.stats["yield_point_" + std::to_string(k)] = r.yield_points[k];
+      break;
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (model == Model::ngf || model == Model::ngf_dynamic)
+      out.inertial_number[i] = out.shear_rate[i] / std::sqrt(stress.pressure[i]);
+    if (!std::isfinite(out.shear_rate[i]) || out.shear_rate[i] < 0) {
+      out.converged = false;
+      out.status = "failed: non-finite or negative shear rate at y = " + std::to_string(out.y[i]);
+    }
+  }
+  out.vx.assign(n, 0.0);
+  for (std::size_t i = 1; i < n; ++i)
+    out.vx[i] = out.vx[i - 1] + 0.5 * (stress.shear_sign[i - 1] * out.shear_rate[i - 1] +
+                                       stress.shear_sign[i] * out.shear_rate[i]) * (out.y[i] - out.y[i - 1]);
+  out.diffusivity.resize(n);
+  for (std::size_t i = 0; i < n; ++i) out.diffusivity[i] = p.diffusivity_coefficient * out.shear_rate[i];
+  if (dv) {
+    out.diffusivity_dv.resize(n);
+    for (std::size_t i = 0; i < n; ++i)
+      out.diffusivity_dv[i] = law.above_yield(stress.mu[i]) ? 0.1 * (*dv)[i] : out.diffusivity[i];
+  }
+  out.runtime_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+ModelPrediction predict_plane_shear_gravity(Model model, const Grid& grid, double phi, double gravity,
+                                            double wall_velocity, const ModelParams& p, const PredictOptions& opt) {
+  const auto start = std::chrono::steady_clock::now();
+  if (!(wall_velocity > 0) || !std::isfinite(wall_velocity))
+    throw std::invalid_argument("wall velocity must be finite and > 0");
+  // Yield is first reached at the top (lowest pressure, 1): flow starts for tau > mu_s.
+  const double tau_yield = p.mu_s;
+  int evaluations = 0;
+  ModelPrediction last;
+  PredictOptions inner = opt;
+  inner.transient_times.clear();  // recorded once, at the root
+  auto solve = [&](double log_excess) {
+    const double tau = tau_yield + std::exp(log_excess);
+    ++evaluations;
+    last = predict_on_stress(model, grid, plane_shear_gravity_statics(grid, phi, gravity, tau), p, "scene-stress",
+                             inner);
+    last.parameters["wall_shear_stress"] = tau;
+    const double q = flow_rate(last.y, last.shear_rate);
+    return q > 0 ? std::log(q / wall_velocity) : -std::numeric_limits<double>::infinity();
+  };
+  // Bracket in u = log(tau - mu_s).
+  double u_lo = std::log(0.01 * std::max(tau_yield, 1e-3)), u_hi = u_lo;
+  double f_lo = solve(u_lo), f_hi = f_lo;
+  int guard = 0;
+  while (f_lo > 0 && guard++ < 200) u_hi = u_lo, f_hi = f_lo, u_lo -= 2.0, f_lo = solve(u_lo);
+  guard = 0;
+  while (f_hi < 0 && guard++ < 200) u_lo = u_hi, f_lo = f_hi, u_hi += 1.0, f_hi = solve(u_hi);
+  if (f_lo > 0) {
+    // Even at the onset of yield at the top the model flows faster than v_w: it has a minimum
+    // flow (the scaling description's sub-yield creep does not vanish with the top layer).
+    solve(u_lo);
+    last.converged = false;
+    last.status = "no solution: at yield the model already gives integral shear rate dy = " +
+                  std::to_string(std::exp(f_lo) * wall_velocity) + " > wall velocity";
+    last.parameters["wall_velocity"] = wall_velocity;
+    last.runtime_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return last;
+  }
+  if (!(f_hi >= 0))
+    throw std::invalid_argument("PSG: no wall shear stress gives wall velocity " + std::to_string(wall_velocity));
+  // Illinois regula falsi, bisecting while the lower end has no flow (f = -inf).
+  double u = u_hi, f = f_hi;
+  int side = 0;
+  for (int it = 0; it < 200 && std::fabs(f) > 1e-12 && u_hi - u_lo > 1e-15 * std::max(1.0, std::fabs(u_hi)); ++it) {
+    if (std::isfinite(f_lo)) u = (u_lo * f_hi - u_hi * f_lo) / (f_hi - f_lo);
+    else u = 0.5 * (u_lo + u_hi);
+    f = solve(u);
+    if (f < 0) {
+      u_lo = u, f_lo = f;
+      if (side == -1 && std::isfinite(f_hi)) f_hi *= 0.5;
+      side = -1;
+    } else {
+      u_hi = u, f_hi = f;
+      if (side == 1 && std::isfinite(f_lo)) f_lo *= 0.5;
+      side = 1;
+    }
+  }
+  if (std::isnan(u)) throw std::runtime_error("PSG root finding produced NaN");
+  inner.transient_times = opt.transient_times;
+  f = solve(u);  // leave `last` at the root
+  last.stats["tau_iterations"] = evaluations;
+  last.stats["wall_velocity_residual"] = std::expm1(f);  // relative error of integral shear rate dy
+  last.parameters["wall_velocity"] = wall_velocity;
+  last.parameters["gravity"] = gravity;
+  last.parameters["phi"] = phi;
+  if (std::fabs(f) > 1e-6) {
+    last.converged = false;
+    last.status = "wall shear stress not converged: relative wall-velocity error " + std::to_string(std::expm1(f));
+  }
+  last.runtime_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return last;
+}
+
+ModelPrediction predict_from_scene(Model model, const Scene& scene, int cells, const PredictOptions& opt) {
+  const Grid grid = Grid::uniform(0.0, scene.box.height, cells);
+  const ModelParams& p = scene.model;
+  switch (scene.geometry) {
+    case Geometry::plane_shear: {
+      auto out = predict_on_stress(model, grid, plane_shear_statics(grid, p.mu_s + p.b * scene.drive.inertial_number),
+                                   p, "scene-stress", opt);
+      out.parameters["inertial_number_imposed"] = scene.drive.inertial_number;
+      return out;
+    }
+    case Geometry::poiseuille: {
+      auto out = predict_on_stress(model, grid, poiseuille_statics(grid, p.phi, scene.drive.gravity), p,
+                                   "scene-stress", opt);
+      out.parameters["gravity"] = scene.drive.gravity;
+      out.parameters["phi"] = p.phi;
+      return out;
+    }
+    case Geometry::plane_shear_gravity:
+      return predict_plane_shear_gravity(model, grid, p.phi, scene.drive.gravity, scene.drive.wall_velocity, p, opt);
+  }
+  throw std::logic_error("unknown geometry");
+}
+
+}  // namespace nlgran::continuum

@@ -1,0 +1,100 @@
+// Predictions from the scene's statics: the PSG wall shear stress found from the wall velocity
+// over 1e-9 ... 30 for every model, PF symmetry and the prediction file round trip.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdio>
+
+#include "continuum/predict.h"
+#include "core/prediction_file.h"
+
+using namespace nlgran;
+using namespace nlgran::continuum;
+
+namespace {
+Scene walled_scene(Geometry geometry, double height, double gravity, double wall_velocity) {
+  Scene s;
+  s.geometry = geometry;
+  s.name = "test";
+  s.box.height = height;
+  s.box.length = 40;
+  s.drive.gravity = gravity;
+  s.drive.wall_velocity = wall_velocity;
+  return s;
+}
+}  // namespace
+
+TEST_CASE("PSG wall shear stress reproduces the wall velocity from 1e-9 to 30", "[continuum][predict][extreme]") {
+  for (const auto& name : all_model_names()) {
+    double previous_tau = 0;
+    for (double v_w : {1e-9, 1e-4, 0.316, 3.0, 30.0}) {
+      const Scene scene = walled_scene(Geometry::plane_shear_gravity, 30, 0.019, v_w);
+      const ModelPrediction m = predict_from_scene(model_from_name(name), scene, 300);
+      INFO(name << " v_w = " << v_w << " status " << m.status);
+      for (double g : m.shear_rate) REQUIRE((std::isfinite(g) && g >= 0));
+      if (name == "scaling" && v_w < 0.01) {
+        // The scaling description's sub-yield creep does not vanish as the top layer reaches
+        // yield (0.026 here): slower walls have no solution, and say so.
+        CHECK(!m.converged);
+        CHECK(m.status.rfind("no solution", 0) == 0);
+        continue;
+      }
+      REQUIRE(m.converged);
+      CHECK(m.vx.back() == Approx(v_w).epsilon(1e-6));
+      CHECK(m.vx.front() == 0.0);
+      const double tau = m.parameters.at("wall_shear_stress");
+      CHECK(tau > previous_tau);  // more wall velocity needs more shear stress
+      CHECK(tau > scene.model.mu_s);
+      previous_tau = tau;
+    }
+  }
+}
+
+TEST_CASE("PF statics give a symmetric flow with the plug creeping", "[continuum][predict]") {
+  const Scene scene = walled_scene(Geometry::poiseuille, 40, 0.036, 0);
+  for (const auto& name : all_model_names()) {
+    const ModelPrediction m = predict_from_scene(model_from_name(name), scene, 400);
+    INFO(name);
+    REQUIRE(m.converged);
+    for (std::size_t i = 0; i < m.y.size(); ++i)
+      CHECK(m.shear_rate[i] == Approx(m.shear_rate[m.y.size() - 1 - i]).epsilon(1e-9).margin(1e-15));
+    CHECK(std::fabs(m.vx.back()) < 1e-9 * (1 + *std::max_element(m.vx.begin(), m.vx.end())));
+    const double mid_vx = m.vx[200];
+    CHECK(mid_vx > 0);  // the body force pushes +x
+    if (name != "local") CHECK(m.inertial_number[180] > 0);  // mu < mu_s there: creep
+    if (name == "local") CHECK(m.inertial_number[180] == 0.0);
+  }
+}
+
+TEST_CASE("A to zero makes ngf tend to the local law in PSG", "[continuum][predict][extreme]") {
+  Scene scene = walled_scene(Geometry::plane_shear_gravity, 30, 0.019, 0.316);
+  const double tau_local = predict_from_scene(Model::local, scene, 600).parameters.at("wall_shear_stress");
+  double previous = 1;
+  for (double A : {0.5, 0.05, 0.005}) {
+    scene.model.A = A;
+    const double tau = predict_from_scene(Model::ngf, scene, 600).parameters.at("wall_shear_stress");
+    INFO("A = " << A << " tau " << tau << " local " << tau_local);
+    CHECK(std::fabs(tau - tau_local) < previous);
+    previous = std::fabs(tau - tau_local);
+  }
+  CHECK(previous < 2e-3);
+}
+
+TEST_CASE("a prediction file holds every model's profiles and statistics", "[continuum][predict][io]") {
+  Scene scene = walled_scene(Geometry::poiseuille, 40, 0.036, 0);
+  scene.source_text = "geometry = \"poiseuille\"\n";
+  std::vector<ModelPrediction> models;
+  for (const auto& name : all_model_names()) models.push_back(predict_from_scene(model_from_name(name), scene, 100));
+  const std::string path = "test_prediction_roundtrip.h5";
+  write_prediction_file(path, scene, "scene-stress", "", models, {});
+  const PredictionFile f = read_prediction_file(path);
+  REQUIRE(f.models.size() == 4);
+  for (const auto& m : f.models) {
+    const auto& original = *std::find_if(models.begin(), models.end(), [&](const auto& o) { return o.model == m.model; });
+    CHECK(m.inertial_number == original.inertial_number);
+    CHECK(m.status == original.status);
+    CHECK(m.mode == "scene-stress");
+    CHECK(m.fluidity.empty() == (m.model == "local" || m.model == "scaling"));
+  }
+  std::remove(path.c_str());
+}
