@@ -2,12 +2,14 @@
 #include <cstdio>
 #include <exception>
 
+#include "apps/allocator_tuning.h"
 #include "apps/commands.h"
 #include "apps/openmp_wait_policy.h"
 #include "core/error.h"
 
 int main(int argc, char** argv) {
   nlgran::apps::ensure_active_openmp_wait(argv);
+  nlgran::apps::keep_heap_slack();
   CLI::App app{"nlgran: DEM simulations and continuum models of dense granular flows", "nlgran"};
   app.set_version_flag("--version", std::string("nlgran ") + NLGRAN_VERSION);
   app.require_subcommand(1);

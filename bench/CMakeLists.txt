@@ -1,2 +1,5 @@
 add_executable(bench_plane_shear bench_plane_shear.cpp)
 target_link_libraries(bench_plane_shear PRIVATE nlgran_dem nlgran_core)
+add_executable(bench_continuum bench_continuum.cpp)
+target_link_libraries(bench_continuum PRIVATE nlgran_continuum nlgran_core)
+target_include_directories(bench_continuum PRIVATE ${PROJECT_SOURCE_DIR})

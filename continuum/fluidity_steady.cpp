@@ -4,7 +4,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "continuum/m_matrix_tridiagonal.h"
 
 namespace nlgran::continuum {
 
@@ -20,17 +19,26 @@ double wall_fluidity(const WallCondition& wall, const LocalLaw& law, double mu, 
 
 FluidityResult solve_steady_fluidity(const Grid& grid, const StressProfile& stress,
                                      const FluidityParams& p, const WallConditions& walls) {
+  FluidityResult out;
+  SteadyFluiditySolver().solve(grid, stress, p, walls, out);
+  return out;
+}
+
+void SteadyFluiditySolver::solve(const Grid& grid, const StressProfile& stress, const FluidityParams& p,
+                                 const WallConditions& walls, FluidityResult& out) {
   const std::size_t n = grid.nodes();
   if (stress.size() != n) throw std::invalid_argument("stress profile and grid differ in size");
-  FluidityResult out;
+  out.status = "ok";
+  out.converged = true;
+  out.steps = 0;
   if (!(p.A >= 0) || !std::isfinite(p.A)) throw std::invalid_argument("A must be finite and >= 0");
   if (p.A == 0) {  // xi = 0: the local law exactly
     out.fluidity.resize(n);
     for (std::size_t i = 0; i < n; ++i) out.fluidity[i] = p.local.fluidity(stress.mu[i], stress.pressure[i]);
     out.status = "ok (A = 0: local law)";
-    return out;
+    return;
   }
-  MMatrixTridiagonal sys;
+  MMatrixTridiagonal& sys = system_;
   sys.conductance.resize(n - 1);
   sys.reaction.resize(n);
   sys.source.resize(n);
@@ -42,11 +50,13 @@ FluidityResult solve_steady_fluidity(const Grid& grid, const StressProfile& stre
     sys.reaction[i] = v * c;
     sys.source[i] = v * c * p.local.fluidity(stress.mu[i], stress.pressure[i]);
   }
+  sys.first_value.reset();
+  sys.last_value.reset();
   if (walls.bottom.is_dirichlet())
     sys.first_value = wall_fluidity(walls.bottom, p.local, stress.mu.front(), stress.pressure.front());
   if (walls.top.is_dirichlet())
     sys.last_value = wall_fluidity(walls.top, p.local, stress.mu.back(), stress.pressure.back());
-  const TridiagonalSolveStatus st = solve_m_matrix_tridiagonal(sys, out.fluidity);
+  const TridiagonalSolveStatus st = solve_m_matrix_tridiagonal(sys, out.fluidity, workspace_);
   out.steps = 1;
   if (st.singular)
     out.status = "degenerate: mu = mu_s on a whole stretch with Neumann walls; g set to 0 there";
@@ -64,7 +74,6 @@ FluidityResult solve_steady_fluidity(const Grid& grid, const StressProfile& stre
                       (i > 0 ? sys.conductance[i - 1] : 0.0) * out.fluidity[i]});
   }
   out.residual = scale > 0 ? res / scale : res;
-  return out;
 }
 
 }  // namespace nlgran::continuum

@@ -15,6 +15,7 @@
 
 #include "continuum/grid.h"
 #include "continuum/local_law.h"
+#include "continuum/m_matrix_tridiagonal.h"
 #include "continuum/stress_profile.h"
 #include "continuum/wall_condition.h"
 
@@ -34,12 +35,25 @@ struct FluidityResult {
   double residual = 0;           ///< max-norm of the steady residual, scaled (see each solver)
 };
 
-/// The value of a wall condition for g at node i of the stress profile (nullopt for Neumann).
+/// The value of g a Dirichlet wall condition imposes, at the wall's mu and pressure (throws
+/// std::logic_error for Neumann, which has none).
 double wall_fluidity(const WallCondition& wall, const LocalLaw& law, double mu, double pressure);
 
 /// Steady ngf on the stress profile sampled at the grid nodes (stress.size() == grid.nodes()).
 /// A = 0 gives the local law exactly.
 FluidityResult solve_steady_fluidity(const Grid& grid, const StressProfile& stress,
                                      const FluidityParams& params, const WallConditions& walls);
+
+/// The same for repeated solves (root finding on a parameter): `out` and the solver's buffers
+/// are reused, nothing is allocated after the first call of a size.
+class SteadyFluiditySolver {
+ public:
+  void solve(const Grid& grid, const StressProfile& stress, const FluidityParams& params,
+             const WallConditions& walls, FluidityResult& out);
+
+ private:
+  MMatrixTridiagonal system_;
+  TridiagonalWorkspace workspace_;
+};
 
 }  // namespace nlgran::continuum

@@ -6,7 +6,8 @@
 
 namespace nlgran::continuum {
 
-TridiagonalSolveStatus solve_m_matrix_tridiagonal(const MMatrixTridiagonal& sys, std::vector<double>& g) {
+TridiagonalSolveStatus solve_m_matrix_tridiagonal(const MMatrixTridiagonal& sys, std::vector<double>& g,
+                                                  TridiagonalWorkspace& ws) {
   const std::size_t n = sys.reaction.size();
   if (n < 2 || sys.source.size() != n || sys.conductance.size() + 1 != n)
     throw std::invalid_argument("tridiagonal system: inconsistent sizes");
@@ -21,7 +22,10 @@ TridiagonalSolveStatus solve_m_matrix_tridiagonal(const MMatrixTridiagonal& sys,
   if (sys.last_value) check(*sys.last_value, "the last fixed value");
 
   g.assign(n, 0.0);
-  std::vector<double> pivot(n), rhs(n);
+  ws.pivot.resize(n);
+  ws.rhs.resize(n);
+  double* pivot = ws.pivot.data();
+  double* rhs = ws.rhs.data();
   const double inf = std::numeric_limits<double>::infinity();
   const std::size_t first = sys.first_value ? 1 : 0;
   const std::size_t last = sys.last_value ? n - 2 : n - 1;  // last free node

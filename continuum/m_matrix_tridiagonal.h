@@ -25,7 +25,17 @@ struct TridiagonalSolveStatus {
   int undetermined_nodes = 0;  ///< zero pivots met; g = 0 on their chains
 };
 
+/// Buffers of the elimination, kept between solves of the same size (no allocation then).
+struct TridiagonalWorkspace {
+  std::vector<double> pivot, rhs;
+};
+
 /// Solve into g (resized to n). Throws std::invalid_argument on negative or non-finite input.
-TridiagonalSolveStatus solve_m_matrix_tridiagonal(const MMatrixTridiagonal& system, std::vector<double>& g);
+TridiagonalSolveStatus solve_m_matrix_tridiagonal(const MMatrixTridiagonal& system, std::vector<double>& g,
+                                                  TridiagonalWorkspace& workspace);
+inline TridiagonalSolveStatus solve_m_matrix_tridiagonal(const MMatrixTridiagonal& system, std::vector<double>& g) {
+  TridiagonalWorkspace workspace;
+  return solve_m_matrix_tridiagonal(system, g, workspace);
+}
 
 }  // namespace nlgran::continuum

@@ -174,11 +174,45 @@ ModelPrediction predict_plane_shear_gravity(Model model, const Grid& grid, doubl
   ModelPrediction last;
   PredictOptions inner = opt;
   inner.transient_times.clear();  // recorded once, at the root
+  // local and ngf: a lean evaluation of the flow rate that reuses its buffers (the root finding
+  // calls it 10-20 times); the other models go through predict_on_stress.
+  StressProfile stress;
+  SteadyFluiditySolver steady;
+  FluidityResult fluidity;
+  std::vector<double> shear_rate;
+  const FluidityParams fp{{p.mu_s, p.b}, p.A, p.t0};
+  const WallCondition wall = WallCondition::from_key(p.wall_bc);
+  const LocalLaw law{p.mu_s, p.b};
+  auto flow_at = [&](double tau) {
+    plane_shear_gravity_statics(grid, phi, gravity, tau, stress);
+    const std::size_t n = grid.nodes();
+    shear_rate.resize(n);
+    if (model == Model::local) {
+      for (std::size_t i = 0; i < n; ++i) shear_rate[i] = law.inertial_number(stress.mu[i]) * std::sqrt(stress.pressure[i]);
+    } else {
+      steady.solve(grid, stress, fp, {wall, wall}, fluidity);
+      for (std::size_t i = 0; i < n; ++i) shear_rate[i] = stress.mu[i] * fluidity.fluidity[i];
+    }
+    return flow_rate(grid.y(), shear_rate);
+  };
+  const bool lean = model == Model::local || model == Model::ngf;
   auto solve = [&](double log_excess) {
     const double tau = tau_yield + std::exp(log_excess);
     ++evaluations;
-    last = predict_on_stress(model, grid, plane_shear_gravity_statics(grid, phi, gravity, tau), p, "scene-stress",
-                             inner);
+    double q = 0;
+    if (lean) {
+      q = flow_at(tau);
+    } else {
+      last = predict_on_stress(model, grid, plane_shear_gravity_statics(grid, phi, gravity, tau), p, "scene-stress",
+                               inner);
+      q = flow_rate(last.y, last.shear_rate);
+    }
+    return q > 0 ? std::log(q / wall_velocity) : -std::numeric_limits<double>::infinity();
+  };
+  // The full prediction at the root (or at the last point tried).
+  auto finish = [&](double log_excess) {
+    const double tau = tau_yield + std::exp(log_excess);
+    last = predict_on_stress(model, grid, plane_shear_gravity_statics(grid, phi, gravity, tau), p, "scene-stress", opt);
     last.parameters["wall_shear_stress"] = tau;
     const double q = flow_rate(last.y, last.shear_rate);
     return q > 0 ? std::log(q / wall_velocity) : -std::numeric_limits<double>::infinity();
@@ -193,7 +227,7 @@ ModelPrediction predict_plane_shear_gravity(Model model, const Grid& grid, doubl
   if (f_lo > 0) {
     // Even at the onset of yield at the top the model flows faster than v_w: it has a minimum
     // flow (the scaling description's sub-yield creep does not vanish with the top layer).
-    solve(u_lo);
+    finish(u_lo);
     last.converged = false;
     last.status = "no solution: at yield the model already gives integral shear rate dy = " +
                   std::to_string(std::exp(f_lo) * wall_velocity) + " > wall velocity";
@@ -221,8 +255,7 @@ ModelPrediction predict_plane_shear_gravity(Model model, const Grid& grid, doubl
     }
   }
   if (std::isnan(u)) throw std::runtime_error("PSG root finding produced NaN");
-  inner.transient_times = opt.transient_times;
-  f = solve(u);  // leave `last` at the root
+  f = finish(u);
   last.stats["tau_iterations"] = evaluations;
   last.stats["wall_velocity_residual"] = std::expm1(f);  // relative error of integral shear rate dy
   last.parameters["wall_velocity"] = wall_velocity;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 namespace nlgran::continuum {
 
@@ -45,37 +46,45 @@ StressProfile stress_from_strips(const std::vector<double>& y, const std::vector
 }
 
 namespace {
-StressProfile from_stress(const Grid& grid, const std::vector<double>& sxy, const std::vector<double>& syy) {
-  StressProfile s;
-  s.y = grid.y();
-  s.mu.resize(s.y.size());
-  s.pressure = syy;
-  s.shear_sign.resize(s.y.size());
-  for (std::size_t i = 0; i < s.y.size(); ++i) {
-    s.mu[i] = std::fabs(sxy[i]) / syy[i];
-    s.shear_sign[i] = velocity_gradient_sign(sxy[i]);
+// Fill `out` on the grid nodes from sigma_xy(y), sigma_yy(y); reuses out's storage.
+template <class Stress>
+void fill_from_stress(const Grid& grid, StressProfile& out, Stress stress_at) {
+  const std::size_t n = grid.nodes();
+  out.y = grid.y();
+  out.mu.resize(n);
+  out.pressure.resize(n);
+  out.shear_sign.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto [sxy, syy] = stress_at(grid.y()[i]);
+    out.mu[i] = std::fabs(sxy) / syy;
+    out.pressure[i] = syy;
+    out.shear_sign[i] = velocity_gradient_sign(sxy);
   }
-  return s;
 }
 }  // namespace
 
 StressProfile plane_shear_statics(const Grid& grid, double mu) {
-  const std::vector<double> sxy(grid.nodes(), -mu), syy(grid.nodes(), 1.0);
-  return from_stress(grid, sxy, syy);
+  StressProfile s;
+  fill_from_stress(grid, s, [&](double) { return std::pair{-mu, 1.0}; });
+  return s;
 }
 
 StressProfile poiseuille_statics(const Grid& grid, double phi, double gravity) {
+  StressProfile s;
   const double h = grid.top();
-  std::vector<double> sxy(grid.nodes()), syy(grid.nodes(), 1.0);
-  for (std::size_t i = 0; i < grid.nodes(); ++i) sxy[i] = phi * gravity * (grid.y()[i] - 0.5 * h);
-  return from_stress(grid, sxy, syy);
+  fill_from_stress(grid, s, [&](double y) { return std::pair{phi * gravity * (y - 0.5 * h), 1.0}; });
+  return s;
+}
+
+void plane_shear_gravity_statics(const Grid& grid, double phi, double gravity, double tau, StressProfile& out) {
+  const double h = grid.top();
+  fill_from_stress(grid, out, [&](double y) { return std::pair{-tau, 1.0 + phi * gravity * (h - y)}; });
 }
 
 StressProfile plane_shear_gravity_statics(const Grid& grid, double phi, double gravity, double tau) {
-  const double h = grid.top();
-  std::vector<double> sxy(grid.nodes(), -tau), syy(grid.nodes());
-  for (std::size_t i = 0; i < grid.nodes(); ++i) syy[i] = 1.0 + phi * gravity * (h - grid.y()[i]);
-  return from_stress(grid, sxy, syy);
+  StressProfile s;
+  plane_shear_gravity_statics(grid, phi, gravity, tau, s);
+  return s;
 }
 
 }  // namespace nlgran::continuum

@@ -37,5 +37,7 @@ StressProfile stress_from_strips(const std::vector<double>& y, const std::vector
 StressProfile plane_shear_statics(const Grid& grid, double mu);
 StressProfile poiseuille_statics(const Grid& grid, double phi, double gravity);
 StressProfile plane_shear_gravity_statics(const Grid& grid, double phi, double gravity, double tau);
+/// The same into an existing profile (its storage reused: for root finding on tau).
+void plane_shear_gravity_statics(const Grid& grid, double phi, double gravity, double tau, StressProfile& out);
 
 }  // namespace nlgran::continuum

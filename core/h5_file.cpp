@@ -175,6 +175,7 @@ std::string Handle::read_string_attribute(const std::string& name) const {
     char* s = nullptr;
     Type mem{H5Tcopy(H5T_C_S1)};
     H5Tset_size(mem.id, H5T_VARIABLE);
+    H5Tset_cset(mem.id, H5Tget_cset(type.id));  // h5py writes UTF-8; HDF5 will not convert
     if (H5Aread(a.id, mem.id, &s) < 0) fail("cannot read attribute " + name);
     std::string out = s ? s : "";
     H5free_memory(s);

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Bad input to `nlgran run` gives one line on stderr, a non-zero exit, and no output file.
+# Bad input to `nlgran run`, `fit-local` and `predict` gives one line on stderr, a non-zero exit,
+# and no output file.
 set -u
 nlgran=$1
 data=$2
@@ -26,4 +27,27 @@ check missing_file "File does not exist" run "$data/does_not_exist.toml" -o "$wo
 check bad_threads "not in range 1 to 1024" run "$data/misspelt.toml" -o "$work/run.h5" --threads 0
 check unknown_command "unknown command 'frobnicate'" frobnicate
 check fit_not_hdf5 "not an HDF5 file" fit-local "$data/misspelt.toml" "$data/broken.toml"
+check predict_model "unknown model 'frob' (allowed: local, ngf, ngf-dynamic, scaling)" \
+  predict "$data/psg_quick.toml" --models ngf,frob -o "$work/pred.h5"
+check predict_grid "not in range" predict "$data/psg_quick.toml" --grid 1 -o "$work/pred.h5"
+check predict_not_hdf5 "not an HDF5 file" predict "$data/psg_quick.toml" --from "$data/broken.toml" -o "$work/pred.h5"
+# A run file without the stress profiles, and one of another geometry.
+/usr/bin/python3 - "$work" <<'PY'
+import sys, h5py
+for name, geometry in (("nostress", "plane_shear_gravity"), ("ps", "plane_shear")):
+    with h5py.File(f"{sys.argv[1]}/{name}.run", "w") as f:
+        f.attrs["format"] = "nlgran-run-1"
+        f.attrs["geometry"] = geometry
+        f.attrs["scene"] = ""
+        r = f.create_group("run")
+        for key in ("steps", "grains", "wall_grains", "dt", "simulated_time", "wall_seconds", "threads",
+                    "particle_steps_per_second"):
+            r.attrs[key] = 1.0
+        f.create_dataset("profiles/y", data=[0.5, 1.5, 2.5])
+        f.create_dataset("profiles/sigma_yy", data=[1.0, 1.0, 1.0])
+PY
+check predict_missing_dataset "missing dataset /profiles/sigma_xy" \
+  predict "$data/psg_quick.toml" --from "$work/nostress.run" -o "$work/pred.h5"
+check predict_geometry "geometry 'plane_shear' differs from the scene's 'plane_shear_gravity'" \
+  predict "$data/psg_quick.toml" --from "$work/ps.run" -o "$work/pred.h5"
 exit $fail
