@@ -90,7 +90,8 @@ class Engine {
   /// Rebuild the list now (reordering the grains by cell every sort_every_rebuilds).
   void rebuild(bool allow_sort) {
     std::vector<std::uint32_t> order;
-    if (allow_sort && sort_every_rebuilds > 0 && rebuilds % sort_every_rebuilds == 0 &&
+    // The first build has no cell order yet; sort at the second and then every sort_every_rebuilds.
+    if (allow_sort && sort_every_rebuilds > 0 && rebuilds % sort_every_rebuilds == 1 % sort_every_rebuilds &&
         list.cell_order().size() == grains.size()) {
       order = list.cell_order();
       grains.permute(order);

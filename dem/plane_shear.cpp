@@ -19,6 +19,11 @@ double seconds_since(Clock::time_point t0) {
 }
 constexpr double kShearPressureTime = 1.0;       // tau_p in shear, t_i
 constexpr double kCompactionPressureTime = 0.2;  // tau_p in the compaction, t_i
+// In shear the height also responds over a fixed strain: dlnH/dt gets (sigma_yy - 1) c I. The
+// pressure's sensitivity to density falls with I (d ln P / d ln phi ~ 320 at I = 0.01, ~25 at
+// I = 0.2), so with 1/(E tau_p) alone the height relaxed in ~3 t_i at I = 0.01 but ~40 t_i at
+// I = 0.2, and sigma_yy wandered by several % over 100 t_i there.
+constexpr double kStrainPressureGain = 0.1;
 constexpr double kMaxOverlap = 0.1;              // d
 constexpr int kBlocks = 10;
 }  // namespace
@@ -38,7 +43,8 @@ double PlaneShear::normal_stress() const {
 }
 
 double PlaneShear::pressure_scale(double tau) const {
-  const double strain_rate = (normal_stress() - 1.0) / (scene_.grains.stiffness * tau);
+  const double gain = 1.0 / (scene_.grains.stiffness * tau) + (shearing_ ? kStrainPressureGain * shear_rate_ : 0.0);
+  const double strain_rate = (normal_stress() - 1.0) * gain;
   const double d = std::clamp(strain_rate * engine_.dt, -1e-4, 1e-4);
   return 1.0 + d;
 }
