@@ -8,6 +8,8 @@
 namespace nlgran::continuum {
 
 StressProfile StressProfile::on(const Grid& grid) const {
+  // Interpolate the signed shear stress and the pressure, not mu: |sigma_xy| has a kink where the
+  // shear stress changes sign (the centre of a Poiseuille flow).
   const std::size_t n = y.size();
   StressProfile out;
   out.y = grid.y();
@@ -18,11 +20,11 @@ StressProfile StressProfile::on(const Grid& grid) const {
   for (std::size_t i = 0; i < out.y.size(); ++i) {
     const double yi = out.y[i];
     while (k + 2 < n && y[k + 1] < yi) ++k;
-    double w = (yi - y[k]) / (y[k + 1] - y[k]);
-    w = std::clamp(w, 0.0, 1.0);
-    out.mu[i] = (1 - w) * mu[k] + w * mu[k + 1];
+    const double w = std::clamp((yi - y[k]) / (y[k + 1] - y[k]), 0.0, 1.0);
+    const double shear = (1 - w) * shear_sign[k] * mu[k] * pressure[k] + w * shear_sign[k + 1] * mu[k + 1] * pressure[k + 1];
     out.pressure[i] = (1 - w) * pressure[k] + w * pressure[k + 1];
-    out.shear_sign[i] = w < 0.5 ? shear_sign[k] : shear_sign[k + 1];
+    out.mu[i] = std::fabs(shear) / out.pressure[i];
+    out.shear_sign[i] = shear > 0 ? 1.0 : (shear < 0 ? -1.0 : 0.0);
   }
   return out;
 }

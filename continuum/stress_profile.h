@@ -15,8 +15,8 @@ struct StressProfile {
   std::vector<double> y, mu, pressure, shear_sign;  ///< same length; shear_sign is +1, -1 or 0
 
   std::size_t size() const { return y.size(); }
-  /// Piecewise-linear interpolation onto the grid nodes (constant beyond the first and last
-  /// samples); the sign is taken from the nearest sample.
+  /// Piecewise-linear interpolation of the signed shear stress and the pressure onto the grid
+  /// nodes (constant beyond the first and last samples); mu and the sign follow from them.
   StressProfile on(const Grid& grid) const;
 };
 

@@ -98,3 +98,37 @@ TEST_CASE("a prediction file holds every model's profiles and statistics", "[con
   }
   std::remove(path.c_str());
 }
+
+TEST_CASE("measured strips of a linear stress give the statics prediction", "[continuum][predict]") {
+  // dem-stress path: strips at y = 0.5 ... 39.5 carrying PF statics; interpolated onto the grid
+  // (exact for a linear profile) they must give the scene-stress prediction.
+  const Scene scene = walled_scene(Geometry::poiseuille, 40, 0.036, 0);
+  std::vector<double> y, sxy, syy;
+  for (int k = 0; k < 40; ++k) {
+    y.push_back(k + 0.5);
+    sxy.push_back(scene.model.phi * 0.036 * (y.back() - 20));
+    syy.push_back(1.0);
+  }
+  const Grid grid = Grid::uniform(0.5, 39.5, 390);
+  const StressProfile measured = stress_from_strips(y, sxy, syy).on(grid);
+  const StressProfile statics = poiseuille_statics(Grid::uniform(0, 40, 400), scene.model.phi, 0.036);
+  for (std::size_t i = 0; i < grid.nodes(); ++i) {
+    REQUIRE(measured.mu[i] == Approx(statics.mu[i + 5]).margin(1e-12));
+    REQUIRE(measured.shear_sign[i] == statics.shear_sign[i + 5]);
+  }
+  const auto m = predict_on_stress(Model::ngf, grid, measured, scene.model, "dem-stress");
+  CHECK(m.mode == "dem-stress");
+  CHECK(m.converged);
+}
+
+TEST_CASE("the dynamic transient is recorded on request", "[continuum][predict]") {
+  const Scene scene = walled_scene(Geometry::poiseuille, 40, 0.036, 0);
+  PredictOptions opt;
+  opt.transient_times = {0.1, 1.0, 10.0, 1000.0};
+  const auto m = predict_from_scene(Model::ngf_dynamic, scene, 200, opt);
+  REQUIRE(m.transient.t.size() == 4);
+  REQUIRE(m.transient.fluidity.size() == 4 * m.y.size());
+  // By t = 1000 t0 the transient has reached the steady state.
+  for (std::size_t i = 0; i < m.y.size(); ++i)
+    CHECK(m.transient.fluidity[3 * m.y.size() + i] == Approx(m.fluidity[i]).epsilon(1e-4).margin(1e-9));
+}
