@@ -46,7 +46,8 @@ add_library(nlgran_dem
   dem/msd_recorder.cpp
   dem/diffusivity_fit.cpp
   dem/plane_shear.cpp
-  dem/local_law_fit.cpp)
+  dem/local_law_fit.cpp
+  dem/flow_measurement.cpp)
 target_include_directories(nlgran_dem PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(nlgran_dem PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen)
 

@@ -3,8 +3,15 @@
 // integration of translation and rotation (kick dt/2 - drift dt - forces - kick dt/2; damping and
 // the tangential spring use the half-step velocities). Second order in dt for smooth forces.
 //
-// Boundary is a compile-time policy (lees_edwards.h for PS). The engine knows no geometry beyond
-// it: pressure control, drives and measurements live in the drivers (plane_shear.h).
+// Boundary is a compile-time policy (lees_edwards.h for PS, periodic_x_box.h for walled flows),
+// and so is BodyForce (none for PS; uniform_body_force.h: gravity in PSG, the drive of PF). The
+// engine knows no geometry beyond them: pressure control, walls, drives and measurements live in
+// the drivers (plane_shear.h, walled_flow.h).
+// Immobile grains (rough walls): the grains from `mobile_count` on have inverse mass and inertia
+// 0, so the kicks leave their velocity alone and the drift moves them rigidly at the velocity
+// the driver sets; their contacts use m_eff = m of the mobile grain (a rigid wall); they stay at
+// the end of the arrays when grains are sorted, get no body force, count in no kinetic sum, and
+// pairs of two immobile grains are not listed.
 // Threads: two parallel regions per step (drift; forces + kick), the list rebuild between them
 // parallel on its own. The list rows are split evenly by pairs; thread 0 sums
 // forces into the grains' arrays, every other thread into its own buffer, reduced in a fixed
@@ -20,6 +27,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "dem/contact_law.h"
@@ -29,16 +37,23 @@
 
 namespace nlgran::dem {
 
-template <class Boundary>
+/// The BodyForce policy of PS: none (compiled out).
+struct NoBodyForce {
+  static constexpr bool enabled = false;
+};
+
+template <class Boundary, class BodyForce = NoBodyForce>
 class Engine {
  public:
   Grains grains;
   Boundary box;
+  BodyForce body_force;
   ContactLaw law;
   NeighborList list;
   double dt = 1e-3;
   double skin = 0.25;
   int sort_every_rebuilds = 25;  ///< reorder grains by cell every this many rebuilds (0 = never)
+  std::size_t mobile_count = SIZE_MAX;  ///< grains from here on are immobile (walls); see above
 
   // results of the last force pass
   double contact_stress_xx = 0, contact_stress_xy = 0, contact_stress_yy = 0;  ///< sums F_a l_b
@@ -78,10 +93,13 @@ class Engine {
     forces_and_kick<kRecord>(true);
   }
 
-  /// Kinetic energy, translational and rotational.
+  /// Number of mobile grains (the others are wall grains at the end of the arrays).
+  std::size_t mobile() const { return std::min(mobile_count, grains.size()); }
+
+  /// Kinetic energy of the mobile grains, translational and rotational.
   double kinetic_energy() const {
     double e = 0;
-    for (std::size_t i = 0; i < grains.size(); ++i)
+    for (std::size_t i = 0; i < mobile(); ++i)
       e += 0.5 * grains.mass[i] * (grains.vx[i] * grains.vx[i] + grains.vy[i] * grains.vy[i]) +
            0.5 * grains.omega[i] * grains.omega[i] / grains.inv_inertia[i];
     return e;
@@ -94,10 +112,17 @@ class Engine {
     if (allow_sort && sort_every_rebuilds > 0 && rebuilds % sort_every_rebuilds == 1 % sort_every_rebuilds &&
         list.cell_order().size() == grains.size()) {
       order = list.cell_order();
+      if (mobile() < grains.size()) {  // keep the immobile grains in place at the end
+        std::size_t k = 0;
+        for (std::uint32_t i : list.cell_order())
+          if (i < mobile()) order[k++] = i;
+        for (std::size_t i = mobile(); i < grains.size(); ++i) order[k++] = std::uint32_t(i);
+      }
       grains.permute(order);
       for (auto* v : {&displacement_x_, &displacement_y_, &vx_end_, &vy_end_})
         if (v->size() == order.size()) permute_by(*v, order);
     }
+    list.immobile_begin = mobile();
     list.build(grains.x, grains.y, grains.radius, box.images(), skin, order, threads_);
     row_bounds_ = list.balanced_rows(threads_);
     std::fill(displacement_x_.begin(), displacement_x_.end(), 0.0);
@@ -191,6 +216,9 @@ class Engine {
         g.fy[i] += extra_[e + 1][i];
         g.torque[i] += extra_[e + 2][i];
       }
+    const std::size_t hi_mobile = std::min(hi, mobile());
+    if constexpr (BodyForce::enabled)
+      for (std::size_t i = lo; i < hi_mobile; ++i) body_force.add(g.mass[i], g.fx[i], g.fy[i]);
     if (!kick) {
       kinetic_[std::size_t(t)] = 0;
       return;
@@ -201,8 +229,8 @@ class Engine {
       g.vx[i] += half * g.fx[i] * g.inv_mass[i];
       g.vy[i] += half * g.fy[i] * g.inv_mass[i];
       g.omega[i] += half * g.torque[i] * g.inv_inertia[i];
-      k += g.mass[i] * g.vy[i] * g.vy[i];
     }
+    for (std::size_t i = lo; i < hi_mobile; ++i) k += g.mass[i] * g.vy[i] * g.vy[i];
     kinetic_[std::size_t(t)] = k;
   }
 

@@ -56,7 +56,7 @@ void accumulate_contact_forces(const Grains& g, NeighborList& list, const Bounda
   const double* __restrict vy = g.vy.data();
   const double* __restrict omega = g.omega.data();
   const double* __restrict radius = g.radius.data();
-  const double* __restrict mass = g.mass.data();
+  const double* __restrict inv_mass = g.inv_mass.data();
   double* __restrict fx = out.fx;
   double* __restrict fy = out.fy;
   double* __restrict torque = out.torque;
@@ -68,7 +68,7 @@ void accumulate_contact_forces(const Grains& g, NeighborList& list, const Bounda
   double sxx = 0, sxy = 0, syy = 0, max_overlap = 0;
   std::size_t contacts = 0;
   for (std::size_t i = row_begin; i < row_end; ++i) {
-    const double xi = x[i], yi = y[i], vxi = vx[i], vyi = vy[i], ai = radius[i], mi = mass[i];
+    const double xi = x[i], yi = y[i], vxi = vx[i], vyi = vy[i], ai = radius[i], inv_mi = inv_mass[i];
     const double vxi_end = vx_end[i], vyi_end = vy_end[i];
     const double spin_i = ai * omega[i];
     double fxi = 0, fyi = 0, ti = 0;
@@ -90,10 +90,9 @@ void accumulate_contact_forces(const Grains& g, NeighborList& list, const Bounda
       const double dvx_half = vxi - vx[j] + dvx, dvy_half = vyi - vy[j];
       const double vn = (vxi_end - vx_end[j] + dvx) * nx + (vyi_end - vy_end[j]) * ny;
       const double vt = -dvx_half * ny + dvy_half * nx - (spin_i + radius[j] * omega[j]);
-      const double mj = mass[j];
       const double weight = touching[k] ? 1.0 : onset_damping_weight(overlap, vn, dt);
       touching[k] = 1;
-      const ContactForce f = contact_force(law, overlap, vn, vt, mi * mj / (mi + mj), dt, history[k], weight);
+      const ContactForce f = contact_force(law, overlap, vn, vt, 1.0 / (inv_mi + inv_mass[j]), dt, history[k], weight);
       const double Fx = f.normal * nx - f.tangential * ny;
       const double Fy = f.normal * ny + f.tangential * nx;
       fxi += Fx;

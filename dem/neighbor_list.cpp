@@ -81,7 +81,7 @@ void NeighborList::build(const std::vector<double>& x, const std::vector<double>
           const std::size_t c = std::size_t(row) * nx + col;
           for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
             const std::uint32_t j = cell_order_[k];
-            if (j <= i) continue;
+            if (j <= i || (i >= immobile_begin && j >= immobile_begin)) continue;
             double dx = x[i] - x[j], dy = y[i] - y[j];
             box.minimum_image(dx, dy);
             const double reach = radius[i] + radius[j] + skin;

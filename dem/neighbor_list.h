@@ -35,6 +35,8 @@ class NeighborList {
   std::vector<double> tangential_displacement;  ///< contact history xi per listed pair
   std::vector<std::uint8_t> touching;           ///< 1 if the pair was in contact at the last force pass
 
+  std::size_t immobile_begin = SIZE_MAX;  ///< pairs of two grains from here on are not listed (walls)
+
   std::size_t pairs() const { return partner.size(); }
 
   /// Build from positions and radii. `old_index_of` maps a grain's new index to its index in the

@@ -5,10 +5,8 @@
 #include <sstream>
 
 #include "core/error.h"
-#include "dem/diffusivity_fit.h"
-#include "dem/msd_recorder.h"
+#include "dem/flow_measurement.h"
 #include "dem/packing.h"
-#include "dem/strip_profiles.h"
 
 namespace nlgran::dem {
 
@@ -155,23 +153,21 @@ RunData PlaneShear::run(const ProgressCallback& progress) {
 
   // measurement
   const int strips = std::max(1, int(std::lround(scene_.box.height / scene_.measure.bin_width)));
-  StripProfiles profiles(strips, kBlocks, scene_.box.length);
-  const std::int64_t sample_every = std::max<std::int64_t>(
-      1, std::min<std::int64_t>(std::llround(0.1 / engine_.dt), meas_steps / 200 > 0 ? meas_steps / 200 : 1));
-  MsdSchedule schedule;
-  schedule.origins = scene_.measure.msd_origins;
-  schedule.lags = scene_.measure.msd_lags;
-  schedule.first_step = 0;
-  schedule.steps = meas_steps;
-  schedule.dt = engine_.dt;
-  schedule.min_lag = std::max(engine_.dt, 0.01);
-  schedule.strips = strips;
-  std::mt19937_64 msd_rng(scene_.seed ^ 0x9e3779b97f4a7c15ULL);
-  MsdRecorder msd(schedule, msd_rng);
+  MeasurementPlan plan;
+  plan.strips = strips;
+  plan.length = scene_.box.length;
+  plan.steps = meas_steps;
+  plan.dt = engine_.dt;
+  plan.msd_origins = scene_.measure.msd_origins;
+  plan.msd_lags = scene_.measure.msd_lags;
+  plan.caging_alpha = scene_.measure.caging_alpha;
+  plan.seed = scene_.seed;
+  plan.blocks = kBlocks;
+  FlowMeasurement measurement(plan);
   std::vector<double> y_unwrapped(n);
   std::vector<int> strip_of(n);
   auto msd_events = [&](std::int64_t k) {
-    if (msd.next_step() != k) return;
+    if (!measurement.msd_due(k)) return;
     const auto& g = engine_.grains;
     const double h = engine_.box.height;
     const StripGrid grid{0.0, h / strips, strips, true};
@@ -179,23 +175,22 @@ RunData PlaneShear::run(const ProgressCallback& progress) {
       y_unwrapped[g.id[i]] = g.y[i] + double(g.image_y[i]) * h;
       strip_of[g.id[i]] = grid.index(g.y[i]);
     }
-    msd.process(k, y_unwrapped, strip_of);
+    measurement.add_msd(k, y_unwrapped, strip_of);
   };
 
   RunData data;
   auto& series = data.series;
-  const std::int64_t series_every = std::max<std::int64_t>(sample_every, meas_steps / 4000);
+  const std::int64_t series_every = std::max<std::int64_t>(measurement.sample_every(), meas_steps / 4000);
   double height_sum = 0;
   std::int64_t height_samples = 0;
   msd_events(0);
   for (std::int64_t k = 1; k <= meas_steps; ++k) {
-    const bool sample = k % sample_every == 0;
+    const bool sample = measurement.is_sample(k);
     pressure_controlled_step(sample);
     if (sample) {
       const auto& box = engine_.box;
       const StripGrid grid{0.0, box.height / strips, strips, true};
-      const int block = int(std::min<std::int64_t>(kBlocks - 1, (k - 1) * kBlocks / meas_steps));
-      profiles.add_sample(block, grid, engine_.grains, engine_.records);
+      measurement.add_sample(k, grid, engine_.grains, engine_.records, n);
       height_sum += box.height;
       ++height_samples;
       if (k % series_every == 0) {
@@ -216,46 +211,7 @@ RunData PlaneShear::run(const ProgressCallback& progress) {
   // results
   const double mean_height = height_samples ? height_sum / double(height_samples) : engine_.box.height;
   const StripGrid mean_grid{0.0, mean_height / strips, strips, true};
-  data.profiles = profiles.profiles(mean_grid, shear_rate_ * mean_height);
-  data.bulk = profiles.bulk();
-  data.msd = msd.table();
-
-  const std::size_t lags = data.msd.t.size();
-  ProfileColumn diff, caged, alpha_min, t_min, t_max;
-  const auto& shear_col = data.profiles.columns.at("shear_rate");
-  for (int s = 0; s < strips; ++s) {
-    std::vector<double> curve(data.msd.value.begin() + std::ptrdiff_t(std::size_t(s) * lags),
-                              data.msd.value.begin() + std::ptrdiff_t(std::size_t(s + 1) * lags));
-    std::vector<std::vector<double>> groups;
-    for (int g = 0; g < msd.groups(); ++g) groups.push_back(msd.group_curve(g, s));
-    DiffusivityCriteria c;
-    c.shear_rate = std::fabs(shear_col.value[std::size_t(s)]);
-    c.caging_alpha = scene_.measure.caging_alpha;
-    const DiffusivityFit fit = fit_diffusivity(data.msd.t, curve, groups, c);
-    const std::int64_t count = lags ? data.msd.count[std::size_t(s) * lags + lags - 1] : 0;
-    diff.value.push_back(fit.value), diff.err.push_back(fit.err), diff.count.push_back(count);
-    caged.value.push_back(fit.caged ? 1 : 0), caged.err.push_back(0), caged.count.push_back(count);
-    alpha_min.value.push_back(fit.alpha_min), alpha_min.err.push_back(0), alpha_min.count.push_back(count);
-    t_min.value.push_back(fit.t_min), t_min.err.push_back(0), t_min.count.push_back(fit.lags_used);
-    t_max.value.push_back(fit.t_max), t_max.err.push_back(0), t_max.count.push_back(fit.lags_used);
-  }
-  data.profiles.columns["diffusivity"] = diff;
-  data.profiles.columns["caged"] = caged;
-  data.profiles.columns["alpha_min"] = alpha_min;
-  data.profiles.columns["diffusivity_t_min"] = t_min;
-  data.profiles.columns["diffusivity_t_max"] = t_max;
-
-  std::vector<std::vector<double>> bulk_groups;
-  for (int g = 0; g < msd.groups(); ++g) bulk_groups.push_back(msd.group_curve(g, -1));
-  DiffusivityCriteria bulk_criteria;
-  bulk_criteria.shear_rate = std::fabs(data.bulk["shear_rate"].value);
-  bulk_criteria.caging_alpha = scene_.measure.caging_alpha;
-  const DiffusivityFit bulk_fit = fit_diffusivity(data.msd.t, data.msd.bulk_value, bulk_groups, bulk_criteria);
-  data.bulk["diffusivity"] = {bulk_fit.value, bulk_fit.err};
-  data.bulk["alpha_min"] = {bulk_fit.alpha_min, 0};
-  data.diffusivity_window = {{"t_min", bulk_fit.t_min}, {"t_max", bulk_fit.t_max}};
-  if (!bulk_fit.diffusive)
-    warnings_.push_back("the bulk MSD has no diffusive window: run longer for a reliable diffusivity");
+  measurement.finish(data, mean_grid, shear_rate_ * mean_height, true, {}, warnings_);
 
   const double wall = seconds_since(t_start);
   data.stats.steps = steps_done_;

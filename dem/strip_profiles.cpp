@@ -42,7 +42,7 @@ StripProfiles::StripProfiles(int strips, int blocks, double length)
     : strips_(strips), blocks_(blocks), length_(length), sums_(std::size_t(strips) * blocks) {}
 
 void StripProfiles::add_sample(int block, const StripGrid& grid, const Grains& g,
-                               const std::vector<ContactRecord>& contacts) {
+                               const std::vector<ContactRecord>& contacts, std::size_t counted) {
   block = std::clamp(block, 0, blocks_ - 1);
   const double w = grid.width;
   const int n = grid.count;
@@ -50,7 +50,7 @@ void StripProfiles::add_sample(int block, const StripGrid& grid, const Grains& g
   mean_width_sum_ += w;
   mean_width_samples_ += 1;
 
-  for (std::size_t i = 0; i < g.size(); ++i) {
+  for (std::size_t i = 0; i < std::min(counted, g.size()); ++i) {
     const double yi = g.y[i], a = g.radius[i];
     const int k = grid.index(yi);
     if (k >= 0) {

@@ -43,9 +43,10 @@ class StripProfiles {
  public:
   StripProfiles(int strips, int blocks, double length);
 
-  /// Add one sample of the state (contacts: the records of the force pass at this state).
+  /// Add one sample of the state (contacts: the records of the force pass at this state). Only
+  /// grains [0, counted) count as grains of the flow (walls are not); every contact counts.
   void add_sample(int block, const StripGrid& grid, const Grains& g,
-                  const std::vector<ContactRecord>& contacts);
+                  const std::vector<ContactRecord>& contacts, std::size_t counted = SIZE_MAX);
 
   /// Profiles over the strips. `velocity_jump`: for PS the velocity of the image above
   /// (shear rate * H), used by the shear-rate stencil across the periodic boundary.

@@ -1,0 +1,89 @@
+#include "dem/flow_measurement.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "dem/diffusivity_fit.h"
+
+namespace nlgran::dem {
+
+namespace {
+MsdSchedule schedule_of(const MeasurementPlan& p) {
+  MsdSchedule s;
+  s.origins = p.msd_origins;
+  s.lags = p.msd_lags;
+  s.first_step = 0;
+  s.steps = p.steps;
+  s.dt = p.dt;
+  s.min_lag = std::max(p.dt, 0.01);
+  s.strips = p.strips;
+  return s;
+}
+}  // namespace
+
+FlowMeasurement::FlowMeasurement(const MeasurementPlan& plan)
+    : plan_(plan),
+      sample_every_(std::max<std::int64_t>(
+          1, std::min<std::int64_t>(std::llround(0.1 / plan.dt), plan.steps / 200 > 0 ? plan.steps / 200 : 1))),
+      profiles_(plan.strips, plan.blocks, plan.length),
+      rng_(plan.seed ^ 0x9e3779b97f4a7c15ULL),
+      msd_(schedule_of(plan), rng_) {}
+
+void FlowMeasurement::add_sample(std::int64_t k, const StripGrid& grid, const Grains& grains,
+                                 const std::vector<ContactRecord>& contacts, std::size_t counted) {
+  const int block = int(std::min<std::int64_t>(plan_.blocks - 1, (k - 1) * plan_.blocks / plan_.steps));
+  profiles_.add_sample(block, grid, grains, contacts, counted);
+}
+
+void FlowMeasurement::add_msd(std::int64_t k, const std::vector<double>& y_by_id, const std::vector<int>& strip_by_id) {
+  msd_.process(k, y_by_id, strip_by_id);
+}
+
+void FlowMeasurement::finish(RunData& data, const StripGrid& mean_grid, std::optional<double> velocity_jump,
+                             bool bulk, const std::vector<double>& max_displacement,
+                             std::vector<std::string>& warnings) const {
+  data.profiles = profiles_.profiles(mean_grid, velocity_jump);
+  if (bulk) data.bulk = profiles_.bulk();
+  data.msd = msd_.table();
+
+  const std::size_t lags = data.msd.t.size();
+  ProfileColumn diff, caged, alpha_min, t_min, t_max;
+  const auto& shear_col = data.profiles.columns.at("shear_rate");
+  for (int s = 0; s < plan_.strips; ++s) {
+    std::vector<double> curve(data.msd.value.begin() + std::ptrdiff_t(std::size_t(s) * lags),
+                              data.msd.value.begin() + std::ptrdiff_t(std::size_t(s + 1) * lags));
+    std::vector<std::vector<double>> groups;
+    for (int g = 0; g < msd_.groups(); ++g) groups.push_back(msd_.group_curve(g, s));
+    DiffusivityCriteria c;
+    c.shear_rate = std::fabs(shear_col.value[std::size_t(s)]);
+    c.caging_alpha = plan_.caging_alpha;
+    if (!max_displacement.empty()) c.max_displacement = max_displacement[std::size_t(s)];
+    const DiffusivityFit fit = fit_diffusivity(data.msd.t, curve, groups, c);
+    const std::int64_t count = lags ? data.msd.count[std::size_t(s) * lags + lags - 1] : 0;
+    diff.value.push_back(fit.value), diff.err.push_back(fit.err), diff.count.push_back(count);
+    caged.value.push_back(fit.caged ? 1 : 0), caged.err.push_back(0), caged.count.push_back(count);
+    alpha_min.value.push_back(fit.alpha_min), alpha_min.err.push_back(0), alpha_min.count.push_back(count);
+    t_min.value.push_back(fit.t_min), t_min.err.push_back(0), t_min.count.push_back(fit.lags_used);
+    t_max.value.push_back(fit.t_max), t_max.err.push_back(0), t_max.count.push_back(fit.lags_used);
+  }
+  data.profiles.columns["diffusivity"] = diff;
+  data.profiles.columns["caged"] = caged;
+  data.profiles.columns["alpha_min"] = alpha_min;
+  data.profiles.columns["diffusivity_t_min"] = t_min;
+  data.profiles.columns["diffusivity_t_max"] = t_max;
+  if (!bulk) return;
+
+  std::vector<std::vector<double>> bulk_groups;
+  for (int g = 0; g < msd_.groups(); ++g) bulk_groups.push_back(msd_.group_curve(g, -1));
+  DiffusivityCriteria bulk_criteria;
+  bulk_criteria.shear_rate = std::fabs(data.bulk["shear_rate"].value);
+  bulk_criteria.caging_alpha = plan_.caging_alpha;
+  const DiffusivityFit bulk_fit = fit_diffusivity(data.msd.t, data.msd.bulk_value, bulk_groups, bulk_criteria);
+  data.bulk["diffusivity"] = {bulk_fit.value, bulk_fit.err};
+  data.bulk["alpha_min"] = {bulk_fit.alpha_min, 0};
+  data.diffusivity_window = {{"t_min", bulk_fit.t_min}, {"t_max", bulk_fit.t_max}};
+  if (!bulk_fit.diffusive)
+    warnings.push_back("the bulk MSD has no diffusive window: run longer for a reliable diffusivity");
+}
+
+}  // namespace nlgran::dem

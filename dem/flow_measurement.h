@@ -1,0 +1,62 @@
+#pragma once
+// The measurement phase shared by every geometry (DESIGN 1.3): strip profiles sampled every
+// ~0.1 t_i into 10 time blocks, the MSD per strip of origin on the fly, and at the end the
+// diffusivity, caging and fit window of every strip (and, for PS, of the whole cell).
+// The drivers (plane_shear, walled_flow) own the stepping and the frame; this class owns what is
+// accumulated and how it becomes a RunData.
+#include <cstdint>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "core/run_data.h"
+#include "dem/force_loop.h"
+#include "dem/grains.h"
+#include "dem/msd_recorder.h"
+#include "dem/strip_profiles.h"
+
+namespace nlgran::dem {
+
+struct MeasurementPlan {
+  int strips = 1;
+  double length = 0;            ///< L, for strip areas
+  std::int64_t steps = 1;       ///< steps measured
+  double dt = 1e-3;
+  int msd_origins = 100, msd_lags = 48;
+  double caging_alpha = 0.5;
+  std::uint64_t seed = 1;
+  int blocks = 10;
+};
+
+class FlowMeasurement {
+ public:
+  explicit FlowMeasurement(const MeasurementPlan& plan);
+
+  /// Is step k (1..steps) a profile sample? The contacts of sampled steps must be recorded.
+  bool is_sample(std::int64_t k) const { return k % sample_every_ == 0; }
+  std::int64_t sample_every() const { return sample_every_; }
+  /// Add the state after step k: grains [0, counted) and the contacts of that force pass.
+  void add_sample(std::int64_t k, const StripGrid& grid, const Grains& grains,
+                  const std::vector<ContactRecord>& contacts, std::size_t counted);
+
+  /// Does the MSD need positions at step k (0..steps)?
+  bool msd_due(std::int64_t k) const { return msd_.next_step() == k; }
+  /// y (continuous in time) and strip of every measured grain, indexed by grain id.
+  void add_msd(std::int64_t k, const std::vector<double>& y_by_id, const std::vector<int>& strip_by_id);
+
+  /// Profiles over `mean_grid`, MSD table, per-strip diffusivity, caging, fit window, and (PS,
+  /// `bulk`) the whole-cell values with the bulk diffusivity. `max_displacement(strip)`: the
+  /// largest MSD displacement a diffusive fit may use (walled: well below the wall distance).
+  void finish(RunData& data, const StripGrid& mean_grid, std::optional<double> velocity_jump, bool bulk,
+              const std::vector<double>& max_displacement, std::vector<std::string>& warnings) const;
+
+ private:
+  MeasurementPlan plan_;
+  std::int64_t sample_every_ = 1;
+  StripProfiles profiles_;
+  std::mt19937_64 rng_;
+  MsdRecorder msd_;
+};
+
+}  // namespace nlgran::dem

@@ -1,0 +1,31 @@
+#pragma once
+// Boundary policy of the walled flows (PSG, PF): periodic in x with period L, open in y (the
+// rough walls, made of immobile grains, close the flow). Same interface as LeesEdwardsBox.
+// `height` and `shear_velocity` only define the reference streaming field
+// u = (shear_velocity / height) (y - height/2) e_x that the Verlet-list criterion measures
+// displacements against (PSG: the mean shear v_w / H; PF: none).
+#include <cmath>
+
+#include "dem/neighbor_list.h"
+
+namespace nlgran::dem {
+
+struct PeriodicXBox {
+  double length = 0;
+  double height = 0;
+  double shear_velocity = 0;
+
+  inline void minimum_image(double& dx, double&, double&) const { dx -= length * std::nearbyint(dx / length); }
+
+  /// Put a grain back into [0, L) in x; y is open: returns 0 (no periodic crossing in y).
+  inline int wrap(double& x, double&, double&) const {
+    if (x >= length || x < 0) x -= length * std::floor(x / length);
+    return 0;
+  }
+
+  void advance(double) {}
+
+  BoxImages images() const { return {length, height, false, 0.0}; }
+};
+
+}  // namespace nlgran::dem
