@@ -47,7 +47,9 @@ add_library(nlgran_dem
   dem/diffusivity_fit.cpp
   dem/plane_shear.cpp
   dem/local_law_fit.cpp
-  dem/flow_measurement.cpp)
+  dem/flow_measurement.cpp
+  dem/rough_wall.cpp
+  dem/walled_flow.cpp)
 target_include_directories(nlgran_dem PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(nlgran_dem PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen)
 

@@ -10,6 +10,7 @@
 #include "core/run_file.h"
 #include "core/scene.h"
 #include "dem/plane_shear.h"
+#include "dem/walled_flow.h"
 
 namespace nlgran::apps {
 
@@ -22,10 +23,6 @@ struct RunOptions {
 
 int run_command(const RunOptions& o) {
   const Scene scene = read_scene(o.scene, SceneNeeds{true, false});
-  if (scene.geometry != Geometry::plane_shear)
-    throw InputError(o.scene + ": geometry '" + geometry_key(scene.geometry) +
-                     "' cannot be run yet: this version runs plane_shear only (walled flows are "
-                     "the next engine step)");
   {  // fail now, not after the run, if the output cannot be written
     const std::string probe = o.output + ".tmp-probe";
     std::ofstream f(probe);
@@ -34,13 +31,34 @@ int run_command(const RunOptions& o) {
     std::remove(probe.c_str());
   }
   const int threads = o.threads > 0 ? o.threads : omp_get_max_threads();
-  dem::PlaneShear sim(scene, threads);
   ProgressLine line(!o.quiet, o.progress);
-  RunData data = sim.run([&](const dem::RunProgress& p) { line(p); });
+  auto show = [&](const dem::RunProgress& p) { line(p); };
+  RunData data;
+  if (scene.geometry == Geometry::plane_shear) {
+    dem::PlaneShear sim(scene, threads);
+    data = sim.run(show);
+  } else {
+    dem::WalledFlow sim(scene, threads);
+    data = sim.run(show);
+  }
   line.finish();
   write_run_file(o.output, scene, data);
   for (const auto& w : data.warnings) std::fprintf(stderr, "nlgran: warning: %s\n", w.c_str());
-  if (!o.quiet) {
+  if (!o.quiet && scene.geometry != Geometry::plane_shear) {
+    std::printf("%s: %lld grains + %lld wall grains, %lld steps (dt = %.3g), %.1f s on %d thread%s, %.3g grain-steps/s\n",
+                o.output.c_str(), (long long)data.stats.grains, (long long)data.stats.wall_grains,
+                (long long)data.stats.steps, data.stats.dt, data.stats.wall_seconds, data.stats.threads,
+                data.stats.threads == 1 ? "" : "s", data.stats.particle_steps_per_second);
+    const auto& p = data.profiles;
+    const auto& I = p.columns.at("inertial_number");
+    const auto& mu = p.columns.at("mu");
+    const auto& D = p.columns.at("diffusivity");
+    const auto& caged = p.columns.at("caged");
+    std::printf("  %6s %8s %10s %10s %10s %6s\n", "y", "mu", "I", "I_err", "D", "caged");
+    for (std::size_t k = 0; k < p.y.size(); k += std::max<std::size_t>(1, p.y.size() / 10))
+      std::printf("  %6.2f %8.4f %10.3g %10.2g %10.3g %6.0f\n", p.y[k], mu.value[k], I.value[k], I.err[k],
+                  D.value[k], caged.value[k]);
+  } else if (!o.quiet) {
     const auto& b = data.bulk;
     std::printf("%s: %lld grains, %lld steps (dt = %.3g), %.1f s on %d thread%s, %.3g grain-steps/s\n",
                 o.output.c_str(), (long long)data.stats.grains, (long long)data.stats.steps,

@@ -10,7 +10,8 @@ add_executable(nlgran_tests
   test_fluidity_steady.cpp
   test_fluidity_dynamic.cpp
   test_scaling_model.cpp
-  test_predict.cpp)
+  test_predict.cpp
+  test_walled_flow.cpp)
 target_link_libraries(nlgran_tests PRIVATE nlgran_dem nlgran_continuum nlgran_core Catch2::Catch2)
 catch_discover_tests(nlgran_tests)
 

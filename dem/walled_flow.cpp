@@ -1,0 +1,333 @@
+#include "dem/walled_flow.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "core/error.h"
+#include "dem/flow_measurement.h"
+#include "dem/packing.h"
+#include "dem/restitution.h"
+#include "dem/rough_wall.h"
+
+namespace nlgran::dem {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+constexpr double kMaxOverlap = 0.1;  // d
+constexpr int kBlocks = 10;
+constexpr double kWallGap = 0.05;    // d, between the loose packing and the wall grains' tops
+}  // namespace
+
+WalledFlow::WalledFlow(const Scene& scene, int threads) : scene_(scene), engine_(threads), rng_(scene.seed) {
+  if (scene.geometry == Geometry::plane_shear)
+    throw InputError(scene.source_path + ": WalledFlow needs a walled geometry");
+  engine_.law = ContactLaw::from_material(scene.grains);
+  engine_.dt = scene.run.dt_fraction * mean_collision_time(engine_.law.normal_stiffness, engine_.law.damping_ratio);
+}
+
+void WalledFlow::prepare() {
+  if (prepared_) return;
+  const double L = scene_.box.length, H = scene_.box.height;
+  const double p = scene_.grains.polydispersity;
+  wall_radius_max_ = 1 + p;
+  // Flowing grains: a loose packing filling packing_fraction of L x H, placed above the bottom
+  // wall's grains; the top wall just above it.
+  PackingRequest req;
+  req.length = L;
+  req.height = H;
+  req.y_min = wall_radius_max_ + kWallGap;
+  req.periodic_y = false;
+  req.packing_fraction = scene_.box.packing_fraction;
+  req.polydispersity = p;
+  Grains flow;
+  generate_loose_packing(req, rng_, flow);
+  flowing_ = flow.size();
+  const auto bottom = rough_wall(L, p, rng_);
+  const auto top = rough_wall(L, p, rng_);
+  Grains& g = engine_.grains;
+  g.resize(flowing_ + bottom.size() + top.size());
+  for (std::size_t i = 0; i < flowing_; ++i) {
+    g.x[i] = flow.x[i], g.y[i] = flow.y[i];
+    g.set_diameter(i, 2 * flow.radius[i]);
+  }
+  bottom_ = Wall{flowing_, bottom.size(), 0.0};
+  top_ = Wall{flowing_ + bottom.size(), top.size(), req.y_min + H + kWallGap + wall_radius_max_};
+  for (const auto* w : {&bottom_, &top_}) {
+    const auto& row = w == &bottom_ ? bottom : top;
+    for (std::size_t k = 0; k < w->count; ++k) {
+      const std::size_t i = w->first + k;
+      g.x[i] = row[k].x, g.y[i] = w->line;
+      g.set_diameter(i, row[k].diameter);
+      g.inv_mass[i] = 0, g.inv_inertia[i] = 0;  // rigid: moved by this driver, not by the kicks
+    }
+  }
+  for (Wall* w : {&bottom_, &top_})
+    for (std::size_t k = 0; k < w->count; ++k) w->mass += g.mass[w->first + k];
+  top_.pressure_controlled = true;
+  top_.external_force = -L;  // P_w = 1
+  bottom_.pressure_controlled = scene_.geometry == Geometry::poiseuille;
+  bottom_.external_force = L;
+
+  engine_.mobile_count = flowing_;
+  engine_.box = PeriodicXBox{L, H, 0.0};
+  if (scene_.geometry == Geometry::plane_shear_gravity) engine_.body_force = UniformBodyForce{0.0, -scene_.drive.gravity};
+  try {
+    engine_.initialise();
+  } catch (const std::invalid_argument& e) {
+    throw InputError(scene_.source_path + ": " + e.what());
+  }
+  sum_wall_forces();
+  // Compaction under P_w until the top wall's normal stress has stayed within 2% of P_w (window
+  // means over 1 t_i) for 10 t_i, at least 20 t_i, at most 400 t_i.
+  const std::int64_t per_window = std::max<std::int64_t>(1, std::llround(1.0 / engine_.dt));
+  int calm = 0;
+  for (int window = 0; window < 400 && (calm < 10 || window < 20); ++window) {
+    double sum = 0;
+    for (std::int64_t k = 0; k < per_window; ++k) {
+      step(false);
+      sum += top_.fy / L;
+    }
+    calm = std::fabs(sum / double(per_window) - 1.0) < 0.02 ? calm + 1 : 0;
+    compaction_time_ += double(per_window) * engine_.dt;
+  }
+  if (calm < 10) warnings_.push_back("compaction did not settle within 400 t_i (wall stress off by more than 2%)");
+  prepared_ = true;
+}
+
+void WalledFlow::half_kick_walls() {
+  const double half = 0.5 * engine_.dt;
+  for (Wall* w : {&bottom_, &top_})
+    if (w->pressure_controlled) w->vy += half * (w->fy + w->external_force) / w->mass;
+}
+
+void WalledFlow::set_wall_velocities() {
+  Grains& g = engine_.grains;
+  for (const Wall* w : {&bottom_, &top_})
+    for (std::size_t i = w->first; i < w->first + w->count; ++i) g.vx[i] = w->vx, g.vy[i] = w->vy, g.omega[i] = 0;
+}
+
+void WalledFlow::sum_wall_forces() {
+  const Grains& g = engine_.grains;
+  for (Wall* w : {&bottom_, &top_}) {
+    w->fx = w->fy = 0;
+    for (std::size_t i = w->first; i < w->first + w->count; ++i) w->fx += g.fx[i], w->fy += g.fy[i];
+    w->line = g.y[w->first];
+  }
+}
+
+void WalledFlow::step(bool record) {
+  half_kick_walls();
+  set_wall_velocities();
+  if (record) engine_.step<true>();
+  else engine_.step<false>();
+  sum_wall_forces();
+  half_kick_walls();
+  set_wall_velocities();
+  ++steps_done_;
+  check_guards();
+}
+
+void WalledFlow::check_guards() const {
+  auto stop = [&](const std::string& what) {
+    std::ostringstream o;
+    o << "step " << steps_done_ << " (t = " << double(steps_done_) * engine_.dt << " t_i): " << what;
+    throw SimulationError(o.str());
+  };
+  if (!std::isfinite(engine_.kinetic_yy) || !std::isfinite(top_.line) || !std::isfinite(bottom_.line))
+    stop("a velocity or a wall position became NaN or inf");
+  if (engine_.max_overlap > kMaxOverlap) {
+    std::ostringstream o;
+    o << "overlap " << engine_.max_overlap << " d exceeds " << kMaxOverlap
+      << " d (time step too large for the stiffness, or the drive too strong)";
+    stop(o.str());
+  }
+  if (separation() < 2 * wall_radius_max_ + 0.5) {
+    std::ostringstream o;
+    o << "the walls met (separation " << separation() << " d)";
+    stop(o.str());
+  }
+  if (steps_done_ % 64 == 0) {
+    const Grains& g = engine_.grains;
+    for (std::size_t i = 0; i < flowing_; ++i)
+      if (!(g.y[i] > bottom_.line - 0.5) || !(g.y[i] < top_.line + 0.5)) {
+        std::ostringstream o;
+        o << "grain " << g.id[i] << " left the flow through the " << (g.y[i] > top_.line ? "top" : "bottom")
+          << " wall (y = " << g.y[i] << ", walls at " << bottom_.line << " and " << top_.line << ")";
+        stop(o.str());
+      }
+  }
+}
+
+void WalledFlow::start_drive() {
+  if (driving_) return;
+  if (scene_.geometry == Geometry::plane_shear_gravity) {
+    const double v_w = scene_.drive.wall_velocity, h = separation();
+    top_.vx = v_w;
+    Grains& g = engine_.grains;
+    for (std::size_t i = 0; i < flowing_; ++i) g.vx[i] += v_w * (g.y[i] - bottom_.line) / h;
+    engine_.box.height = h;
+    engine_.box.shear_velocity = v_w;  // the list criterion measures against the mean shear
+  } else {
+    engine_.body_force = UniformBodyForce{scene_.drive.gravity, 0.0};
+  }
+  set_wall_velocities();
+  driving_ = true;
+}
+
+void WalledFlow::drive_steps(std::int64_t steps) {
+  prepare();
+  start_drive();
+  for (std::int64_t k = 0; k < steps; ++k) step(false);
+}
+
+RunData WalledFlow::run(const ProgressCallback& progress) {
+  const auto t_start = Clock::now();
+  const std::int64_t warm_steps = std::llround(scene_.run.warmup / engine_.dt);
+  const std::int64_t meas_steps = std::max<std::int64_t>(1, std::llround(scene_.run.duration / engine_.dt));
+  auto last_report = Clock::now();
+  std::int64_t steps_at_report = 0;
+  auto report = [&](const char* phase, double done_fraction, bool force) {
+    if (!progress) return;
+    const double since = seconds_since(last_report);
+    if (!force && since < 0.5) return;
+    RunProgress p;
+    p.phase = phase;
+    p.fraction = done_fraction;
+    p.simulated_time = double(steps_done_) * engine_.dt;
+    p.particle_steps_per_second =
+        since > 0 ? double(engine_.grains.size()) * double(steps_done_ - steps_at_report) / since : 0;
+    const double elapsed = seconds_since(t_start);
+    p.seconds_left = done_fraction > 0 ? elapsed * (1 - done_fraction) / done_fraction : 0;
+    progress(p);
+    last_report = Clock::now();
+    steps_at_report = steps_done_;
+  };
+  report("compaction", 0, true);
+  prepare();
+  start_drive();
+  const std::size_t n_all = engine_.grains.size();
+  const double total_steps = double(steps_done_ + warm_steps + meas_steps);
+  for (std::int64_t k = 0; k < warm_steps; ++k) {
+    step(false);
+    if ((k & 255) == 0) report("warmup", double(steps_done_) / total_steps, false);
+  }
+
+  // measurement
+  const double w = scene_.measure.bin_width;
+  const int strips = std::max(1, int(std::lround(separation() / w)));
+  MeasurementPlan plan;
+  plan.strips = strips;
+  plan.length = scene_.box.length;
+  plan.steps = meas_steps;
+  plan.dt = engine_.dt;
+  plan.msd_origins = scene_.measure.msd_origins;
+  plan.msd_lags = scene_.measure.msd_lags;
+  plan.caging_alpha = scene_.measure.caging_alpha;
+  plan.seed = scene_.seed;
+  plan.blocks = kBlocks;
+  FlowMeasurement measurement(plan);
+  const bool poiseuille = scene_.geometry == Geometry::poiseuille;
+  std::vector<double> y_frame(flowing_);
+  std::vector<int> strip_of(flowing_);
+  auto msd_events = [&](std::int64_t k) {
+    if (!measurement.msd_due(k)) return;
+    const Grains& g = engine_.grains;
+    // PSG: the fixed bottom wall is the frame. PF: both walls move; the flowing grains' centre
+    // of mass (which momentum balance keeps nearly still) is, so wall jitter does not enter.
+    double origin = bottom_.line;
+    if (poiseuille) {
+      origin = 0;
+      for (std::size_t i = 0; i < flowing_; ++i) origin += g.y[i];
+      origin /= double(flowing_);
+    }
+    const StripGrid grid{bottom_.line, w, strips, false};
+    for (std::size_t i = 0; i < flowing_; ++i) {
+      y_frame[g.id[i]] = g.y[i] - origin;
+      strip_of[g.id[i]] = grid.index(g.y[i]);
+    }
+    measurement.add_msd(k, y_frame, strip_of);
+  };
+
+  RunData data;
+  auto& series = data.series;
+  const std::int64_t series_every = std::max<std::int64_t>(measurement.sample_every(), meas_steps / 4000);
+  double separation_sum = 0;
+  std::int64_t samples = 0;
+  const double L = scene_.box.length;
+  msd_events(0);
+  for (std::int64_t k = 1; k <= meas_steps; ++k) {
+    const bool sample = measurement.is_sample(k);
+    step(sample);
+    if (sample) {
+      const StripGrid grid{bottom_.line, w, strips, false};
+      measurement.add_sample(k, grid, engine_.grains, engine_.records, flowing_);
+      separation_sum += separation();
+      ++samples;
+      if (k % series_every == 0) {
+        series["t"].push_back(double(steps_done_) * engine_.dt);
+        series["top_wall_y"].push_back(top_.line);
+        series["bottom_wall_y"].push_back(bottom_.line);
+        series["separation"].push_back(separation());
+        series["top_wall_normal_stress"].push_back(top_.fy / L);
+        series["top_wall_stress_ratio"].push_back(top_.fy != 0 ? std::fabs(top_.fx / top_.fy) : 0.0);
+        series["bottom_wall_normal_stress"].push_back(-bottom_.fy / L);
+        series["bottom_wall_stress_ratio"].push_back(bottom_.fy != 0 ? std::fabs(bottom_.fx / bottom_.fy) : 0.0);
+        series["kinetic_energy"].push_back(engine_.kinetic_energy());
+        series["contacts_per_grain"].push_back(2.0 * double(engine_.contacts) / double(flowing_));
+      }
+    }
+    msd_events(k);
+    if ((k & 255) == 0) report("measurement", double(steps_done_) / total_steps, false);
+  }
+
+  // results
+  const StripGrid mean_grid{0.0, w, strips, false};
+  const double mean_separation = samples ? separation_sum / double(samples) : separation();
+  std::vector<double> max_displacement(static_cast<std::size_t>(strips));
+  for (int s = 0; s < strips; ++s) {
+    const double yc = (s + 0.5) * w;
+    max_displacement[std::size_t(s)] = 0.3 * std::max(w, std::min(yc, mean_separation - yc));
+  }
+  measurement.finish(data, mean_grid, std::nullopt, false, max_displacement, warnings_);
+
+  // steadiness: the walls and the kinetic energy in the first and last quarter of the measurement
+  if (series["t"].size() >= 8) {
+    auto quarter_mean = [&](const std::vector<double>& v, bool last) {
+      const std::size_t q = v.size() / 4;
+      double s = 0;
+      for (std::size_t i = 0; i < q; ++i) s += v[last ? v.size() - 1 - i : i];
+      return s / double(q);
+    };
+    const double ds = quarter_mean(series["separation"], true) - quarter_mean(series["separation"], false);
+    if (std::fabs(ds) > 0.25) {
+      std::ostringstream o;
+      o << "not steady: the wall separation changed by " << ds << " d between the first and last quarter";
+      warnings_.push_back(o.str());
+    }
+    const double e0 = quarter_mean(series["kinetic_energy"], false), e1 = quarter_mean(series["kinetic_energy"], true);
+    if (e0 > 0 && (e1 / e0 > 1.3 || e1 / e0 < 1 / 1.3)) {
+      std::ostringstream o;
+      o << "not steady: the kinetic energy changed by " << 100 * (e1 / e0 - 1) << "% between the first and last quarter";
+      warnings_.push_back(o.str());
+    }
+  }
+
+  const double wall = seconds_since(t_start);
+  data.stats.steps = steps_done_;
+  data.stats.grains = std::int64_t(flowing_);
+  data.stats.wall_grains = std::int64_t(n_all - flowing_);
+  data.stats.dt = engine_.dt;
+  data.stats.simulated_time = double(steps_done_) * engine_.dt;
+  data.stats.measured_time = double(meas_steps) * engine_.dt;
+  data.stats.wall_seconds = wall;
+  data.stats.threads = engine_.threads();
+  data.stats.particle_steps_per_second = wall > 0 ? double(n_all) * double(steps_done_) / wall : 0;
+  data.warnings = warnings_;
+  report("done", 1.0, true);
+  return data;
+}
+
+}  // namespace nlgran::dem

@@ -1,0 +1,76 @@
+#pragma once
+// The walled flows (DESIGN 1.2): plane shear with gravity (PSG) and Poiseuille flow (PF),
+// periodic in x between two rough walls (rough_wall.h) of immobile grains moving as rigid bodies.
+//   PSG: bottom wall fixed; top wall at v_w in x, pressure-controlled in y; gravity -G on
+//        flowing grains.
+//   PF:  both walls fixed in x and pressure-controlled in y; body force +G in x.
+// A pressure-controlled wall follows M y'' = F_y(grains on it) -+ P_w L (velocity Verlet with the
+// grains), M the total mass of its grains. y = 0 is the bottom wall line at the start of the
+// drive; profiles are in strips of bin_width above the bottom wall line (PF: the moving line).
+// Phases: loose packing (packing_fraction of L x H, so H is the mean wall distance to within a
+// grain or so), compaction under P_w (PF without its drive), warm-up, measurement.
+// Guards: NaN/inf, a grain through a wall, walls meeting, overlap > 0.1 d: SimulationError with
+// the step, the grain and what happened.
+#include <cstdint>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "core/run_data.h"
+#include "core/scene.h"
+#include "dem/engine.h"
+#include "dem/periodic_x_box.h"
+#include "dem/run_progress.h"
+#include "dem/uniform_body_force.h"
+
+namespace nlgran::dem {
+
+class WalledFlow {
+ public:
+  using FlowEngine = Engine<PeriodicXBox, UniformBodyForce>;
+
+  WalledFlow(const Scene& scene, int threads);
+
+  /// Packing, walls and compaction under P_w.
+  void prepare();
+  /// The whole run: prepare (if not done), warm-up, measurement.
+  RunData run(const ProgressCallback& progress = {});
+  /// Driven steps measuring nothing (benchmarks).
+  void drive_steps(std::int64_t steps);
+
+  const FlowEngine& engine() const { return engine_; }
+  std::size_t flowing_grains() const { return flowing_; }
+  std::size_t wall_grains() const { return bottom_.count + top_.count; }
+  double separation() const { return top_.line - bottom_.line; }
+  double dt() const { return engine_.dt; }
+
+ private:
+  struct Wall {
+    std::size_t first = 0, count = 0;
+    double line = 0;  ///< y of its grains' centres
+    double vx = 0, vy = 0;
+    double mass = 0;
+    bool pressure_controlled = false;
+    double external_force = 0;  ///< P_w L pushing on the flow: -L (top), +L (bottom)
+    double fx = 0, fy = 0;      ///< contact force of the flowing grains, last force pass
+  };
+  void half_kick_walls();
+  void set_wall_velocities();
+  void sum_wall_forces();
+  void start_drive();
+  void step(bool record);
+  void check_guards() const;
+
+  Scene scene_;
+  FlowEngine engine_;
+  std::mt19937_64 rng_;
+  Wall bottom_, top_;
+  std::size_t flowing_ = 0;
+  double wall_radius_max_ = 1;
+  bool prepared_ = false, driving_ = false;
+  std::int64_t steps_done_ = 0;
+  double compaction_time_ = 0;
+  std::vector<std::string> warnings_;
+};
+
+}  // namespace nlgran::dem
