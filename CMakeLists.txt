@@ -62,18 +62,38 @@ add_library(nlgran_continuum
   continuum/fluidity_dynamic.cpp
   continuum/scaling_model.cpp
   continuum/predict.cpp
-  continuum/convergence.cpp)
+  continuum/convergence.cpp
+  continuum/run_stress.cpp)
 target_include_directories(nlgran_continuum PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(nlgran_continuum PUBLIC SUNDIALS::cvode SUNDIALS::kinsol)
+
+# compare: scores of the models against a run, fits, the study's checks (no I/O)
+add_library(nlgran_compare
+  compare/score.cpp
+  compare/model_fits.cpp
+  compare/paper_checks.cpp
+  compare/compare_run.cpp)
+target_include_directories(nlgran_compare PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(nlgran_compare PUBLIC nlgran_continuum Eigen3::Eigen)
+target_compile_options(nlgran_compare PRIVATE -Wno-maybe-uninitialized)  # inside Eigen's LM with -march=native
+
+# the demo's scene, built into the program so that `nlgran demo` runs from any directory
+set(DEMO_SCENE_FILE scenes/quick/psg-H20.toml)
+file(READ ${PROJECT_SOURCE_DIR}/${DEMO_SCENE_FILE} DEMO_SCENE_TEXT)
+configure_file(apps/demo_scene.h.in ${PROJECT_BINARY_DIR}/generated/apps/demo_scene.h @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${DEMO_SCENE_FILE})
 
 add_executable(nlgran
   apps/main.cpp
   apps/cmd_run.cpp
   apps/cmd_fit_local.cpp
   apps/cmd_predict.cpp
+  apps/cmd_compare.cpp
+  apps/cmd_demo.cpp
+  apps/report_writer.cpp
   apps/progress_line.cpp)
-target_include_directories(nlgran PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(nlgran PRIVATE nlgran_dem nlgran_continuum nlgran_core CLI11::CLI11)
+target_include_directories(nlgran PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
+target_link_libraries(nlgran PRIVATE nlgran_dem nlgran_compare nlgran_continuum nlgran_core CLI11::CLI11)
 
 if(NLGRAN_BUILD_TESTS)
   enable_testing()

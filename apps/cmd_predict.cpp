@@ -8,55 +8,12 @@
 #include "apps/commands.h"
 #include "continuum/convergence.h"
 #include "continuum/predict.h"
+#include "continuum/run_stress.h"
 #include "core/error.h"
 #include "core/prediction_file.h"
 #include "core/run_file.h"
 
 namespace nlgran::apps {
-
-namespace {
-struct PredictCliOptions {
-  std::string scene, from, output;
-  std::vector<std::string> models;
-  int grid = 0;
-  bool convergence = false, quiet = false;
-  double transient = 0;
-};
-
-// The stress measured in a run, on a uniform grid spanning its strips (edges of the first and
-// last strip); dv on the same nodes when the run has it.
-struct RunStress {
-  continuum::Grid grid;
-  continuum::StressProfile stress;
-  std::vector<double> dv;
-};
-
-RunStress stress_of_run(const RunFile& run, const Scene& scene, int cells) {
-  const ProfileTable& p = run.data.profiles;
-  for (const char* key : {"sigma_xy", "sigma_yy"})
-    if (!p.columns.count(key)) throw InputError(run.path + ": missing dataset /profiles/" + std::string(key));
-  if (p.y.size() < 2) throw InputError(run.path + ": /profiles/y has fewer than 2 strips");
-  continuum::StressProfile measured;
-  try {
-    measured = continuum::stress_from_strips(p.y, p.columns.at("sigma_xy").value, p.columns.at("sigma_yy").value);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(run.path + ": /profiles: " + e.what());
-  }
-  const double w = p.y[1] - p.y[0];
-  double bottom = p.y.front() - 0.5 * w, top = p.y.back() + 0.5 * w;
-  if (scene.geometry != Geometry::plane_shear) bottom = std::max(bottom, 0.0);
-  RunStress out{continuum::Grid::uniform(bottom, top, cells), {}, {}};
-  out.stress = measured.on(out.grid);
-  if (p.columns.count("dv")) {
-    continuum::StressProfile dv = measured;  // reuse the interpolation: carry dv in `mu`
-    dv.y = p.y;
-    dv.mu = p.columns.at("dv").value;
-    dv.pressure.assign(p.y.size(), 1.0);
-    dv.shear_sign.assign(p.y.size(), 1.0);
-    out.dv = dv.on(out.grid).mu;
-  }
-  return out;
-}
 
 int predict_command(const PredictCliOptions& o) {
   const Scene scene = read_scene(o.scene, SceneNeeds{false, true});
@@ -81,10 +38,17 @@ int predict_command(const PredictCliOptions& o) {
       throw InputError(o.from + ": geometry '" + run.geometry + "' differs from the scene's '" +
                        geometry_key(scene.geometry) + "' (" + o.scene + ")");
   }
+  auto run_stress = [&](int n) {
+    try {
+      return continuum::stress_of_run(run.data.profiles, scene.geometry != Geometry::plane_shear, n);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(o.from + ": " + e.what());
+    }
+  };
   auto predict_one = [&](continuum::Model m, int n) {
     try {
       if (from_run) {
-        const RunStress rs = stress_of_run(run, scene, n);
+        const continuum::RunStress rs = run_stress(n);
         return continuum::predict_on_stress(m, rs.grid, rs.stress, scene.model, "dem-stress", popt,
                                             rs.dv.empty() ? nullptr : &rs.dv);
       }
@@ -105,7 +69,7 @@ int predict_command(const PredictCliOptions& o) {
       auto predict_grid = [&, m](int n) {
         continuum::PredictOptions quiet_opt;
         if (from_run) {
-          const RunStress rs = stress_of_run(run, scene, n);
+          const continuum::RunStress rs = run_stress(n);
           return continuum::predict_on_stress(m, rs.grid, rs.stress, scene.model, "dem-stress", quiet_opt);
         }
         return continuum::predict_from_scene(m, scene, n, quiet_opt);
@@ -142,7 +106,6 @@ int predict_command(const PredictCliOptions& o) {
   }
   return 0;
 }
-}  // namespace
 
 void add_predict_command(CLI::App& app, Action& action) {
   auto opts = std::make_shared<PredictCliOptions>();

@@ -14,13 +14,6 @@
 
 namespace nlgran::apps {
 
-namespace {
-struct RunOptions {
-  std::string scene, output;
-  int threads = 0;
-  bool quiet = false, progress = false;
-};
-
 int run_command(const RunOptions& o) {
   const Scene scene = read_scene(o.scene, SceneNeeds{true, false});
   {  // fail now, not after the run, if the output cannot be written
@@ -73,7 +66,6 @@ int run_command(const RunOptions& o) {
   }
   return 0;
 }
-}  // namespace
 
 void add_run_command(CLI::App& app, Action& action) {
   auto opts = std::make_shared<RunOptions>();

@@ -4,13 +4,41 @@
 #include <CLI/CLI.hpp>
 
 #include <functional>
+#include <string>
+#include <vector>
 
 namespace nlgran::apps {
 
 using Action = std::function<int()>;
 
+struct RunOptions {
+  std::string scene, output;
+  int threads = 0;
+  bool quiet = false, progress = false;
+};
+struct PredictCliOptions {
+  std::string scene, from, output;
+  std::vector<std::string> models;
+  int grid = 0;
+  bool convergence = false, quiet = false;
+  double transient = 0;
+};
+struct CompareOptions {
+  std::string run, scene, output;
+  std::vector<std::string> models;
+  int grid = 400;
+  bool statics = false, quiet = false;
+};
+
+/// The subcommands' actions, also composed by `demo`.
+int run_command(const RunOptions& o);
+int predict_command(const PredictCliOptions& o);
+int compare_command(const CompareOptions& o);
+
 void add_run_command(CLI::App& app, Action& action);
 void add_fit_local_command(CLI::App& app, Action& action);
 void add_predict_command(CLI::App& app, Action& action);
+void add_compare_command(CLI::App& app, Action& action);
+void add_demo_command(CLI::App& app, Action& action);
 
 }  // namespace nlgran::apps

@@ -1,4 +1,4 @@
-// nlgran: one program for run / predict / fit-local (compare / demo follow).
+// nlgran: one program for demo / run / predict / compare / fit-local.
 #include <cstdio>
 #include <exception>
 
@@ -14,8 +14,10 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("nlgran ") + NLGRAN_VERSION);
   app.require_subcommand(1);
   nlgran::apps::Action action;
+  nlgran::apps::add_demo_command(app, action);
   nlgran::apps::add_run_command(app, action);
   nlgran::apps::add_predict_command(app, action);
+  nlgran::apps::add_compare_command(app, action);
   nlgran::apps::add_fit_local_command(app, action);
   std::string names;
   bool known = false;

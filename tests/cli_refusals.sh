@@ -21,7 +21,7 @@ check() {  # name, expected text, args...
 }
 check misspelt "did you mean 'friction'" run "$data/misspelt.toml" -o "$work/run.h5" --quiet
 check range "out of range" run "$data/dt_too_large.toml" -o "$work/run.h5" --quiet
-check walled "cannot be run yet" run "$data/psg_quick.toml" -o "$work/run.h5" --quiet
+check walled_missing "drive.wall_velocity" run "$data/psg_no_velocity.toml" -o "$work/run.h5" --quiet
 check broken "invalid TOML" run "$data/broken.toml" -o "$work/run.h5" --quiet
 check missing_file "File does not exist" run "$data/does_not_exist.toml" -o "$work/run.h5"
 check bad_threads "not in range 1 to 1024" run "$data/misspelt.toml" -o "$work/run.h5" --threads 0

@@ -1,0 +1,60 @@
+// nlgran demo [-o DIR] [--threads N]: the main job on its default scene (scenes/quick/psg-H20.toml,
+// built into the program): run the DEM, predict with every model on the measured stress, compare,
+// and say where the report is.
+#include <sys/stat.h>
+
+#include <cerrno>
+#include <cstdio>
+
+#include "apps/commands.h"
+#include "apps/demo_scene.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
+
+namespace nlgran::apps {
+
+namespace {
+struct DemoOptions {
+  std::string dir = "nlgran-demo";
+  int threads = 0;
+};
+
+int demo_command(const DemoOptions& o) {
+  if (::mkdir(o.dir.c_str(), 0755) != 0 && errno != EEXIST) throw InputError(o.dir + ": cannot create the directory");
+  const std::string scene = o.dir + "/scene.toml";
+  write_text_file(scene, "scene", kDemoSceneText);
+  std::printf("nlgran demo: %s (plane shear with gravity, H = 20) -> %s/\n", kDemoSceneSource, o.dir.c_str());
+  std::printf("[1/3] DEM run\n");
+  RunOptions run;
+  run.scene = scene;
+  run.output = o.dir + "/run.h5";
+  run.threads = o.threads;
+  if (int rc = run_command(run)) return rc;
+  std::printf("[2/3] continuum models on the measured stress\n");
+  PredictCliOptions predict;
+  predict.scene = scene;
+  predict.from = run.output;
+  predict.output = o.dir + "/prediction.h5";
+  if (int rc = predict_command(predict)) return rc;
+  std::printf("[3/3] compare\n");
+  CompareOptions compare;
+  compare.run = run.output;
+  compare.scene = scene;
+  compare.output = o.dir + "/report";
+  compare.statics = true;
+  if (int rc = compare_command(compare)) return rc;
+  std::printf("\ndone: open %s/report/report.md (plots in %s/report/plots, data in %s/run.h5 and %s/prediction.h5)\n",
+              o.dir.c_str(), o.dir.c_str(), o.dir.c_str(), o.dir.c_str());
+  return 0;
+}
+}  // namespace
+
+void add_demo_command(CLI::App& app, Action& action) {
+  auto opts = std::make_shared<DemoOptions>();
+  CLI::App* cmd = app.add_subcommand("demo", "The main job on a small PSG flow: run, predict, compare (~1 min)");
+  cmd->add_option("-o,--output", opts->dir, "Directory for the scene, run, prediction and report")->capture_default_str();
+  cmd->add_option("--threads", opts->threads, "OpenMP threads (default: all cores)")->check(CLI::Range(1, 1024));
+  cmd->callback([opts, &action] { action = [opts] { return demo_command(*opts); }; });
+}
+
+}  // namespace nlgran::apps

@@ -1,0 +1,81 @@
+#include "compare/compare_run.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "continuum/predict.h"
+#include "continuum/run_stress.h"
+
+namespace nlgran::compare {
+
+namespace {
+double median_relative_error(const ProfileTable& p, const std::string& name, const ScoreOptions& o) {
+  std::vector<double> r;
+  const auto& c = p.columns.at(name);
+  for (std::size_t k : scored_strips(p, o))
+    if (c.value[k] > 0 && k < c.err.size()) r.push_back(c.err[k] / c.value[k]);
+  if (r.empty()) return NAN;
+  std::sort(r.begin(), r.end());
+  return r[r.size() / 2];
+}
+}  // namespace
+
+CompareResult compare_run(const RunData& run, const Scene& scene, const std::vector<std::string>& models,
+                          bool with_statics, int cells) {
+  const ProfileTable& dem = run.profiles;
+  for (const char* key : {"y", "mu", "inertial_number", "inertial_number_err", "diffusivity", "diffusivity_err",
+                          "sigma_xy", "sigma_yy", "shear_rate", "dv", "caged"}) {
+    const std::string k = key;
+    const bool is_err = k.size() > 4 && k.substr(k.size() - 4) == "_err";
+    if (k == "y") {
+      if (dem.y.empty()) throw std::invalid_argument("missing dataset /profiles/y");
+    } else if (is_err) {
+      const std::string base = k.substr(0, k.size() - 4);
+      if (dem.columns.count(base) && dem.columns.at(base).err.size() != dem.y.size())
+        throw std::invalid_argument("missing dataset /profiles/" + k);
+    } else if (!dem.columns.count(k)) {
+      throw std::invalid_argument("missing dataset /profiles/" + k);
+    }
+  }
+  CompareResult out;
+  out.options.mu_s = scene.model.mu_s;
+  out.options.walled = scene.geometry != Geometry::plane_shear;
+  const continuum::RunStress rs = continuum::stress_of_run(dem, out.options.walled, cells);
+  for (const auto& name : models) {
+    const continuum::Model m = continuum::model_from_name(name);
+    out.predictions.push_back(continuum::predict_on_stress(m, rs.grid, rs.stress, scene.model, "dem-stress", {},
+                                                           rs.dv.empty() ? nullptr : &rs.dv));
+    out.scores.push_back(score_model(dem, out.predictions.back(), out.options));
+    if (with_statics) {
+      ModelPrediction s = continuum::predict_from_scene(m, scene, cells);
+      s.model += "@scene";
+      out.scores.push_back(score_model(dem, s, out.options));
+      out.scores.back().mode = "scene-stress";
+      out.predictions.push_back(std::move(s));
+    }
+  }
+  out.dem.wall_seconds = run.stats.wall_seconds;
+  out.dem.simulated_time = run.stats.simulated_time;
+  out.dem.measured_time = run.stats.measured_time;
+  out.dem.grains = run.stats.grains;
+  out.dem.I_rel_err = median_relative_error(dem, "inertial_number", out.options);
+  out.dem.D_rel_err = median_relative_error(dem, "diffusivity", out.options);
+  out.checks = paper_checks(dem, out.options);
+  if (out.options.walled) {
+    out.A = fit_fluidity_amplitude(dem, rs, scene.model, out.options);
+    out.scaling = fit_scaling(dem, scene.model, out.options);
+    ModelParams fitted = scene.model;
+    if (out.A.ok) fitted.A = out.A.value;
+    if (out.scaling.A_s.ok) fitted.scaling_A = out.scaling.A_s.value, fitted.scaling_B = out.scaling.B_s.value;
+    for (auto m : {continuum::Model::ngf, continuum::Model::scaling}) {
+      ModelPrediction p = continuum::predict_on_stress(m, rs.grid, rs.stress, fitted, "dem-stress");
+      p.model += "@fitted";
+      out.fitted_scores.push_back(score_model(dem, p, out.options));
+      out.predictions.push_back(std::move(p));
+    }
+  }
+  return out;
+}
+
+}  // namespace nlgran::compare

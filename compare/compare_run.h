@@ -1,0 +1,39 @@
+#pragma once
+// The whole comparison of one DEM run (DESIGN 1.5): every model on the run's own stress
+// (dem-stress) and, when asked, on the scene's statics (scene-stress); their scores beside
+// their run times; the DEM's own statistical error beside its wall time; the fits of A (ngf)
+// and A_s, B_s (scaling); the study's checks.
+#include <string>
+#include <vector>
+
+#include "compare/model_fits.h"
+#include "compare/paper_checks.h"
+#include "compare/score.h"
+#include "core/prediction_data.h"
+#include "core/run_data.h"
+#include "core/scene.h"
+
+namespace nlgran::compare {
+
+struct DemSummary {
+  double wall_seconds = 0, simulated_time = 0, measured_time = 0;
+  double I_rel_err = 0, D_rel_err = 0;  ///< median relative error bars over the scored strips
+  std::int64_t grains = 0;
+};
+
+struct CompareResult {
+  std::vector<ModelPrediction> predictions;
+  std::vector<ModelScore> scores;
+  DemSummary dem;
+  ParameterFit A;
+  ScalingFit scaling;
+  std::vector<ModelScore> fitted_scores;  ///< ngf with the fitted A, scaling with fitted A_s, B_s
+  PaperChecks checks;
+  ScoreOptions options;
+};
+
+/// Throws std::invalid_argument naming a missing dataset.
+CompareResult compare_run(const RunData& run, const Scene& scene, const std::vector<std::string>& models,
+                          bool with_statics, int cells);
+
+}  // namespace nlgran::compare

@@ -1,0 +1,48 @@
+#pragma once
+// Scores of a continuum model against a DEM run (DESIGN 1.5): over the strips more than
+// `wall_margin` from either wall (walled flows; PS: all strips), the RMS of log10(model / DEM)
+// for I and for D, weighted by the DEM error bars (weight 1 / sigma_log^2, sigma_log =
+// err / (value ln 10), relative errors floored at 1%), separately above and below yield
+// (DEM mu against mu_s) and together. Strips where the DEM value is not positive are skipped;
+// a model value <= 0 where the DEM flows counts as 1e-10 (a model that predicts no flow there
+// gets a large, finite error) and is counted in `zero_strips`.
+// Model profiles are interpolated linearly onto the strip centres.
+#include <string>
+#include <vector>
+
+#include "core/prediction_data.h"
+#include "core/run_data.h"
+
+namespace nlgran::compare {
+
+struct ScoreOptions {
+  double mu_s = 0.26;
+  double wall_margin = 2.0;  ///< d
+  bool walled = true;
+};
+
+struct LogRms {
+  double all = 0, below = 0, above = 0;  ///< NaN where no strip was scored
+  int strips = 0, strips_below = 0, strips_above = 0;
+};
+
+struct ModelScore {
+  std::string model, mode, status;
+  LogRms I, D;
+  int zero_strips = 0;
+  double runtime_seconds = 0;
+};
+
+/// The strips scored (indices into the run's profiles).
+std::vector<std::size_t> scored_strips(const ProfileTable& dem, const ScoreOptions& options);
+
+/// Linear interpolation of a model profile at y (constant beyond its ends).
+double model_at(const std::vector<double>& y, const std::vector<double>& value, double at);
+
+/// Weighted log-RMS of `model_value(strip)` against the DEM column `name` (with `name`_err).
+LogRms log_rms(const ProfileTable& dem, const std::string& name, const std::vector<double>& model_at_strips,
+               const ScoreOptions& options, int* zero_strips = nullptr);
+
+ModelScore score_model(const ProfileTable& dem, const ModelPrediction& model, const ScoreOptions& options);
+
+}  // namespace nlgran::compare
