@@ -58,7 +58,7 @@ bool run_gnuplot(const std::string& plots_dir, const std::string& name) {
 
 void write_file(const std::string& path, const std::string& text) { write_text_file(path, "report file", text); }
 
-const char* kTerminal = "set terminal pngcairo size 900,650 enhanced font 'Sans,11'\n";
+const char* kTerminal = "set terminal pngcairo size 900,650 noenhanced font 'Sans,11'\n";  // model names contain @ and _
 }  // namespace
 
 ReportOutput write_report(const std::string& dir, const compare::CompareResult& r, const RunFile& run,

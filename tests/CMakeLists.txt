@@ -11,8 +11,9 @@ add_executable(nlgran_tests
   test_fluidity_dynamic.cpp
   test_scaling_model.cpp
   test_predict.cpp
-  test_walled_flow.cpp)
-target_link_libraries(nlgran_tests PRIVATE nlgran_dem nlgran_continuum nlgran_core Catch2::Catch2)
+  test_walled_flow.cpp
+  test_compare.cpp)
+target_link_libraries(nlgran_tests PRIVATE nlgran_dem nlgran_compare nlgran_continuum nlgran_core Catch2::Catch2)
 catch_discover_tests(nlgran_tests)
 
 # The command line: bad input gives one line, a non-zero exit and no output file.
@@ -24,3 +25,7 @@ add_test(NAME validation_plane_shear_local_law
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/validation/plane_shear_local_law.sh $<TARGET_FILE:nlgran>
                  ${PROJECT_SOURCE_DIR}/scenes/validation ${CMAKE_BINARY_DIR}/validation)
 set_tests_properties(validation_plane_shear_local_law PROPERTIES LABELS validation TIMEOUT 7200)
+
+# run -> predict -> compare on a tiny flow; the report's schema; a broken run file.
+add_test(NAME cli_compare COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_compare.sh $<TARGET_FILE:nlgran>
+         ${CMAKE_CURRENT_SOURCE_DIR}/data)

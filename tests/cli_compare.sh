@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# run -> predict -> compare on a tiny PSG flow: the files exist, report.json has the documented
+# schema (README), and a run file with a dataset removed gives one line and no report.
+set -u
+nlgran=$1
+data=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail=0
+"$nlgran" run "$data/psg_tiny.toml" -o "$work/run.h5" --quiet --threads 1 || { echo "FAIL run"; exit 1; }
+"$nlgran" predict "$data/psg_tiny.toml" --from "$work/run.h5" -o "$work/pred.h5" --quiet || { echo "FAIL predict"; exit 1; }
+"$nlgran" compare "$work/run.h5" -o "$work/report" --statics --quiet || { echo "FAIL compare"; exit 1; }
+for f in report.json report.md plots/profiles_I.png plots/profiles_I.gp plots/model_ngf.dat plots/dem.dat \
+         plots/msd.png plots/collapse.png plots/error_vs_runtime.png; do
+  [[ -s "$work/report/$f" ]] || { echo "FAIL missing $f"; fail=1; }
+done
+/usr/bin/python3 - "$work/report/report.json" <<'PY' || fail=1
+import json, sys
+r = json.load(open(sys.argv[1]))
+need = {"models": dict, "fitted_models": dict, "dem": dict, "fits": dict, "checks": dict, "parameters": dict}
+for k, t in need.items():
+    assert isinstance(r.get(k), t), f"report.json: {k} missing"
+for name in ("local", "ngf", "ngf-dynamic", "scaling", "local@scene"):
+    m = r["models"][name]
+    for key in ("mode", "I_log_rms", "I_log_rms_below", "I_log_rms_above", "D_log_rms", "runtime_seconds"):
+        assert key in m, f"report.json: models.{name}.{key} missing"
+    assert m["mode"] == ("scene-stress" if "@scene" in name else "dem-stress")
+for key in ("wall_seconds", "simulated_time", "I_rel_err", "D_rel_err"):
+    assert key in r["dem"], f"report.json: dem.{key} missing"
+for key in ("A", "scaling_A", "scaling_B"):
+    assert "value" in r["fits"][key] and "err" in r["fits"][key]
+for key in ("D_over_d2_shear_rate_above", "D_over_dv_d_above", "caged_fraction_below", "mu_0_from_caging"):
+    assert key in r["checks"], f"report.json: checks.{key} missing"
+print("ok   report.json schema")
+PY
+/usr/bin/python3 - "$work/run.h5" "$work/broken.h5" <<'PY'
+import sys, shutil, h5py
+shutil.copy(sys.argv[1], sys.argv[2])
+with h5py.File(sys.argv[2], "a") as f:
+    del f["profiles/diffusivity"]
+PY
+"$nlgran" compare "$work/broken.h5" -o "$work/report2" >"$work/out" 2>"$work/err"
+rc=$?
+if [[ $rc -eq 0 || $(wc -l <"$work/err") -ne 1 ]] || ! grep -q "missing dataset /profiles/diffusivity" "$work/err" || [[ -e "$work/report2" ]]; then
+  echo "FAIL broken run: rc $rc, $(cat "$work/err")"; fail=1
+else
+  echo "ok   broken run: $(cat "$work/err")"
+fi
+exit $fail

@@ -1,0 +1,93 @@
+// compare on a synthetic run generated from a model with noise: the fitted A is recovered
+// within 5% and the generating model scores best; a missing dataset is one clear error.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <random>
+
+#include "compare/compare_run.h"
+#include "continuum/predict.h"
+#include "continuum/scaling_model.h"
+
+using namespace nlgran;
+
+namespace {
+// Strips of width 1 over a PSG flow of height 30 carrying the statics of the ngf prediction with
+// A = a_true; I and D of that prediction with 5% log-normal noise and 5% error bars.
+RunData synthetic_psg_run(double a_true, std::uint64_t seed) {
+  Scene scene;
+  scene.geometry = Geometry::plane_shear_gravity;
+  scene.box.height = 30;
+  scene.drive.gravity = 0.019;
+  scene.drive.wall_velocity = 0.316;
+  scene.model.A = a_true;
+  const ModelPrediction truth = continuum::predict_from_scene(continuum::Model::ngf, scene, 3000);
+  const double tau = truth.parameters.at("wall_shear_stress");
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> noise(0.0, 0.05);
+  RunData run;
+  auto& p = run.profiles;
+  auto at = [&](const std::vector<double>& v, double y) {
+    const std::size_t k = std::size_t(std::lround(y / 0.01));
+    return v[k];
+  };
+  for (int k = 0; k < 30; ++k) {
+    const double y = k + 0.5;
+    p.y.push_back(y);
+    const double syy = 1 + scene.model.phi * 0.019 * (30 - y);
+    const double I = at(truth.inertial_number, y) * std::exp(noise(rng));
+    const double D = at(truth.diffusivity, y) * std::exp(noise(rng));
+    auto put = [&](const char* name, double v, double e) {
+      p.columns[name].value.push_back(v);
+      p.columns[name].err.push_back(e);
+      p.columns[name].count.push_back(1000);
+    };
+    put("sigma_xy", -tau, 1e-4);
+    put("sigma_yy", syy, 1e-4);
+    put("mu", tau / syy, 1e-4);
+    put("inertial_number", I, 0.05 * I);
+    put("diffusivity", D, 0.05 * D);
+    put("shear_rate", I * std::sqrt(syy), 0.05 * I);
+    put("dv", 0.1 * std::sqrt(I), 0.001);
+    put("caged", 0, 0);
+  }
+  run.stats.wall_seconds = 10;
+  run.stats.simulated_time = 1000;
+  return run;
+}
+}  // namespace
+
+TEST_CASE("compare recovers A and ranks the generating model first", "[compare]") {
+  const double a_true = 0.5;
+  const RunData run = synthetic_psg_run(a_true, 3);
+  Scene scene;
+  scene.geometry = Geometry::plane_shear_gravity;
+  scene.box.height = 30;
+  scene.drive.gravity = 0.019;
+  scene.drive.wall_velocity = 0.316;
+  scene.model.A = a_true;
+  const auto r = compare::compare_run(run, scene, continuum::all_model_names(), false, 400);
+  INFO("fitted A = " << r.A.value << " +- " << r.A.err << " chi2/dof " << r.A.chi2_per_dof);
+  CHECK(r.A.ok);
+  CHECK(r.A.value == Approx(a_true).epsilon(0.05));
+  double ngf = 0;
+  for (const auto& s : r.scores)
+    if (s.model == "ngf") ngf = s.I.all;
+  for (const auto& s : r.scores) {
+    INFO(s.model << " I log-rms " << s.I.all << " (ngf " << ngf << ")");
+    if (s.model != "ngf") CHECK(s.I.all > ngf);
+  }
+  // With 5% noise the generating model's score is the noise: ~0.05 / ln 10 = 0.022.
+  CHECK(ngf < 0.04);
+}
+
+TEST_CASE("compare names a missing dataset", "[compare]") {
+  RunData run = synthetic_psg_run(0.5, 4);
+  run.profiles.columns.erase("diffusivity");
+  Scene scene;
+  scene.geometry = Geometry::plane_shear_gravity;
+  scene.box.height = 30;
+  scene.drive.gravity = 0.019;
+  scene.drive.wall_velocity = 0.316;
+  CHECK_THROWS_WITH(compare::compare_run(run, scene, {"ngf"}, false, 100), "missing dataset /profiles/diffusivity");
+}
