@@ -91,6 +91,7 @@ add_executable(nlgran
   apps/cmd_compare.cpp
   apps/cmd_demo.cpp
   apps/report_writer.cpp
+  apps/checkpoint_file.cpp
   apps/progress_line.cpp)
 target_include_directories(nlgran PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(nlgran PRIVATE nlgran_dem nlgran_compare nlgran_continuum nlgran_core CLI11::CLI11)

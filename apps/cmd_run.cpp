@@ -1,9 +1,17 @@
-// nlgran run SCENE.toml -o RUN.h5 [--threads N] [--quiet] [--progress]
+// nlgran run SCENE.toml -o RUN.h5 [--resume] [--threads N] [--quiet] [--progress]
+// Checkpoints (RUN.h5.checkpoint) every run.checkpoint_every wall-clock seconds and on
+// SIGINT/SIGTERM (then stops with exit code 130); --resume continues from the checkpoint.
 #include <omp.h>
 
 #include <cstdio>
 #include <fstream>
 
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <optional>
+
+#include "apps/checkpoint_file.h"
 #include "apps/commands.h"
 #include "apps/progress_line.h"
 #include "core/error.h"
@@ -14,6 +22,16 @@
 
 namespace nlgran::apps {
 
+namespace {
+std::atomic<bool> g_stop{false};
+extern "C" void on_stop_signal(int) { g_stop = true; }
+void install_stop_handlers() {
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
+}
+bool stop_requested() { return g_stop.load(); }
+}  // namespace
+
 int run_command(const RunOptions& o) {
   const Scene scene = read_scene(o.scene, SceneNeeds{true, false});
   {  // fail now, not after the run, if the output cannot be written
@@ -23,19 +41,52 @@ int run_command(const RunOptions& o) {
     f.close();
     std::remove(probe.c_str());
   }
-  const int threads = o.threads > 0 ? o.threads : omp_get_max_threads();
+  int threads = o.threads > 0 ? o.threads : omp_get_max_threads();
+  const std::string checkpoint = checkpoint_path(o.output);
+  std::optional<StateReader> resume;
+  if (o.resume) {
+    int saved_threads = 0;
+    resume.emplace(read_checkpoint(checkpoint, scene, saved_threads));
+    if (o.threads > 0 && o.threads != saved_threads)
+      throw InputError(checkpoint + ": written with " + std::to_string(saved_threads) +
+                       " threads; resume with the same count (--threads " + std::to_string(saved_threads) +
+                       ") for a result identical to an unbroken run");
+    threads = saved_threads;
+  }
+  install_stop_handlers();
+  auto last_checkpoint = std::chrono::steady_clock::now();
+  dem::CheckpointHook hook;
+  hook.due = [&] {
+    return stop_requested() || std::chrono::duration<double>(std::chrono::steady_clock::now() - last_checkpoint)
+                                       .count() >= scene.run.checkpoint_every;
+  };
+  hook.write = [&](const StateWriter& state) {
+    write_checkpoint(checkpoint, scene, threads, state);
+    last_checkpoint = std::chrono::steady_clock::now();
+  };
+  hook.stop = [] { return stop_requested(); };
   ProgressLine line(!o.quiet, o.progress);
   auto show = [&](const dem::RunProgress& p) { line(p); };
   RunData data;
-  if (scene.geometry == Geometry::plane_shear) {
-    dem::PlaneShear sim(scene, threads);
-    data = sim.run(show);
-  } else {
-    dem::WalledFlow sim(scene, threads);
-    data = sim.run(show);
+  try {
+    if (scene.geometry == Geometry::plane_shear) {
+      dem::PlaneShear sim(scene, threads);
+      if (resume) sim.load(*resume);
+      data = sim.run(show, hook);
+    } else {
+      dem::WalledFlow sim(scene, threads);
+      if (resume) sim.load(*resume);
+      data = sim.run(show, hook);
+    }
+  } catch (const RunStopped& e) {
+    line.finish();
+    std::fprintf(stderr, "nlgran: %s; checkpoint %s; continue with: nlgran run %s -o %s --resume\n", e.what(),
+                 checkpoint.c_str(), o.scene.c_str(), o.output.c_str());
+    return 130;
   }
   line.finish();
   write_run_file(o.output, scene, data);
+  std::remove(checkpoint.c_str());  // the run file now holds everything
   for (const auto& w : data.warnings) std::fprintf(stderr, "nlgran: warning: %s\n", w.c_str());
   if (!o.quiet && scene.geometry != Geometry::plane_shear) {
     std::printf("%s: %lld grains + %lld wall grains, %lld steps (dt = %.3g), %.1f s on %d thread%s, %.3g grain-steps/s\n",
@@ -74,6 +125,7 @@ void add_run_command(CLI::App& app, Action& action) {
   cmd->add_option("-o,--output", opts->output, "Run file to write (HDF5)")->required();
   cmd->add_option("--threads", opts->threads, "OpenMP threads (default: all cores)")
       ->check(CLI::Range(1, 1024));
+  cmd->add_flag("--resume", opts->resume, "Continue from RUN.h5.checkpoint (same scene and thread count)");
   cmd->add_flag("--quiet", opts->quiet, "Print nothing but errors and warnings");
   cmd->add_flag("--progress", opts->progress, "Show progress even when stderr is not a terminal");
   cmd->callback([opts, &action] { action = [opts] { return run_command(*opts); }; });

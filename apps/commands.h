@@ -14,7 +14,7 @@ using Action = std::function<int()>;
 struct RunOptions {
   std::string scene, output;
   int threads = 0;
-  bool quiet = false, progress = false;
+  bool quiet = false, progress = false, resume = false;
 };
 struct PredictCliOptions {
   std::string scene, from, output;

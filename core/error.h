@@ -20,4 +20,11 @@ class SimulationError : public std::runtime_error {
   explicit SimulationError(const std::string& message) : std::runtime_error(message) {}
 };
 
+/// A run stopped on request (SIGINT/SIGTERM) after writing its checkpoint. Not a failure of the
+/// input or the physics: the run can be resumed.
+class RunStopped : public std::runtime_error {
+ public:
+  explicit RunStopped(const std::string& message) : std::runtime_error(message) {}
+};
+
 }  // namespace nlgran

@@ -34,6 +34,7 @@
 #include "dem/force_loop.h"
 #include "dem/grains.h"
 #include "dem/neighbor_list.h"
+#include "core/state_archive.h"
 
 namespace nlgran::dem {
 
@@ -91,6 +92,22 @@ class Engine {
     time_since_build_ += dt;
     if (rebuild_needed()) rebuild(true);  // parallel inside
     forces_and_kick<kRecord>(true);
+  }
+
+  /// The complete state (checkpoints): the same sequence of steps follows bit for bit.
+  template <class A>
+  void state(A& a) {
+    a.tag("engine");
+    grains.state(a);
+    a.io(box);
+    a.io(body_force);
+    a.io(law);
+    list.state(a);
+    a.io(dt), a.io(skin), a.io(sort_every_rebuilds), a.io(mobile_count);
+    a.io(contact_stress_xx), a.io(contact_stress_xy), a.io(contact_stress_yy), a.io(kinetic_yy);
+    a.io(contacts), a.io(max_overlap), a.io(rebuilds);
+    a.io(vx_end_), a.io(vy_end_), a.io(row_bounds_), a.io(displacement_x_), a.io(displacement_y_);
+    a.io(max_displacement2_), a.io(time_since_build_), a.io(height_at_build_), a.io(a_max_);
   }
 
   /// Number of mobile grains (the others are wall grains at the end of the arrays).

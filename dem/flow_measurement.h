@@ -51,6 +51,14 @@ class FlowMeasurement {
   void finish(RunData& data, const StripGrid& mean_grid, std::optional<double> velocity_jump, bool bulk,
               const std::vector<double>& max_displacement, std::vector<std::string>& warnings) const;
 
+  template <class A>
+  void state(A& a) {
+    a.tag("flow_measurement");
+    a.io(plan_), a.io(sample_every_);
+    profiles_.state(a);
+    msd_.state(a);
+  }
+
  private:
   MeasurementPlan plan_;
   std::int64_t sample_every_ = 1;

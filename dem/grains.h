@@ -38,6 +38,14 @@ struct Grains {
     inv_inertia[i] = 1.0 / units::disk_inertia(diameter);
   }
 
+  template <class A>
+  void state(A& a) {
+    a.tag("grains");
+    for (auto* v : {&x, &y, &vx, &vy, &omega, &fx, &fy, &torque, &radius, &mass, &inv_mass, &inv_inertia}) a.io(*v);
+    a.io(image_y);
+    a.io(id);
+  }
+
   /// Reorder all arrays so that new index k holds old grain order[k].
   void permute(const std::vector<std::uint32_t>& order);
 };

@@ -49,6 +49,13 @@ class MsdRecorder {
   /// MSD of one group for one strip (strip = -1: bulk), [lag]; NaN where empty.
   std::vector<double> group_curve(int group, int strip) const;
 
+  template <class A>
+  void state(A& a) {
+    a.tag("msd");
+    a.io(events_), a.io(cursor_), a.io(lag_time_), a.io(lag_steps_), a.io(strips_), a.io(groups_);
+    a.io(snapshot_y_), a.io(snapshot_strip_), a.io(lags_left_), a.io(sum_), a.io(count_);
+  }
+
  private:
   struct Event {
     std::int64_t step;

@@ -49,6 +49,18 @@ class NeighborList {
   /// The order that sorts grains by cell (row-major), from the last build: for locality.
   const std::vector<std::uint32_t>& cell_order() const { return cell_order_; }
 
+  /// Everything a later step reads (the build's scratch arrays are rebuilt).
+  template <class A>
+  void state(A& a) {
+    a.tag("neighbor_list");
+    a.io(immobile_begin);
+    a.io(row_start);
+    a.io(partner);
+    a.io(tangential_displacement);
+    a.io(touching);
+    a.io(cell_order_);
+  }
+
   /// The row ranges [bounds[t], bounds[t+1]) that split the pairs evenly over `parts` threads.
   std::vector<std::size_t> balanced_rows(int parts) const;
 

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <sstream>
+#include <type_traits>
 
 #include "core/error.h"
 #include "dem/flow_measurement.h"
@@ -117,12 +118,54 @@ void PlaneShear::shear_steps(std::int64_t steps) {
   for (std::int64_t k = 0; k < steps; ++k) pressure_controlled_step(false);
 }
 
-RunData PlaneShear::run(const ProgressCallback& progress) {
+template <class A>
+void PlaneShear::state(A& a) {
+  a.tag("plane_shear");
+  a.io(shear_rate_), a.io(compaction_time_), a.io(prepared_), a.io(shearing_), a.io(steps_done_), a.io(warnings_);
+  std::string rng_text;
+  if constexpr (std::is_same_v<A, StateWriter>) {
+    std::ostringstream o;
+    o << rng_;
+    rng_text = o.str();
+  }
+  a.io(rng_text);
+  if constexpr (std::is_same_v<A, StateReader>) {
+    std::istringstream i(rng_text);
+    i >> rng_;
+  }
+  engine_.state(a);
+  a.io(warm_done_), a.io(meas_done_), a.io(series_), a.io(height_sum_), a.io(height_samples_), a.io(elapsed_before_);
+  bool measuring = measurement_.has_value();
+  a.io(measuring);
+  if constexpr (std::is_same_v<A, StateReader>) {
+    if (measuring) measurement_.emplace(MeasurementPlan{});
+    else measurement_.reset();
+  }
+  if (measuring) measurement_->state(a);
+  a.tag("plane_shear_end");
+}
+
+void PlaneShear::offer_checkpoint(const CheckpointHook& hook, double elapsed_now) {
+  if (!hook.due || !hook.due()) return;
+  const double before = elapsed_before_;
+  elapsed_before_ = before + elapsed_now;
+  StateWriter w;
+  save(w);
+  elapsed_before_ = before;
+  hook.write(w);
+  if (hook.stop && hook.stop()) {
+    std::ostringstream o;
+    o << "stopped at t = " << double(steps_done_) * engine_.dt << " t_i (step " << steps_done_ << ")";
+    throw RunStopped(o.str());
+  }
+}
+
+RunData PlaneShear::run(const ProgressCallback& progress, const CheckpointHook& hook) {
   const auto t_start = Clock::now();
   const std::int64_t warm_steps = std::llround(scene_.run.warmup / engine_.dt);
   const std::int64_t meas_steps = std::max<std::int64_t>(1, std::llround(scene_.run.duration / engine_.dt));
   auto last_report = Clock::now();
-  std::int64_t steps_at_report = 0;
+  std::int64_t steps_at_report = steps_done_;
   auto report = [&](const char* phase, double done_fraction, bool force) {
     if (!progress) return;
     const double since = seconds_since(last_report);
@@ -144,26 +187,32 @@ RunData PlaneShear::run(const ProgressCallback& progress) {
   prepare();
   start_shear();
   const std::size_t n = engine_.grains.size();
-  // fraction of work: compaction counted as done once finished
-  const double total_steps = double(steps_done_ + warm_steps + meas_steps);
-  for (std::int64_t k = 0; k < warm_steps; ++k) {
+  const double total_steps = double(steps_done_ - warm_done_ - meas_done_ + warm_steps + meas_steps);
+  for (; warm_done_ < warm_steps;) {
     pressure_controlled_step(false);
-    if ((k & 255) == 0) report("warmup", double(steps_done_) / total_steps, false);
+    ++warm_done_;
+    if ((warm_done_ & 255) == 0) {
+      report("warmup", double(steps_done_) / total_steps, false);
+      offer_checkpoint(hook, seconds_since(t_start));
+    }
   }
 
   // measurement
   const int strips = std::max(1, int(std::lround(scene_.box.height / scene_.measure.bin_width)));
-  MeasurementPlan plan;
-  plan.strips = strips;
-  plan.length = scene_.box.length;
-  plan.steps = meas_steps;
-  plan.dt = engine_.dt;
-  plan.msd_origins = scene_.measure.msd_origins;
-  plan.msd_lags = scene_.measure.msd_lags;
-  plan.caging_alpha = scene_.measure.caging_alpha;
-  plan.seed = scene_.seed;
-  plan.blocks = kBlocks;
-  FlowMeasurement measurement(plan);
+  if (!measurement_) {
+    MeasurementPlan plan;
+    plan.strips = strips;
+    plan.length = scene_.box.length;
+    plan.steps = meas_steps;
+    plan.dt = engine_.dt;
+    plan.msd_origins = scene_.measure.msd_origins;
+    plan.msd_lags = scene_.measure.msd_lags;
+    plan.caging_alpha = scene_.measure.caging_alpha;
+    plan.seed = scene_.seed;
+    plan.blocks = kBlocks;
+    measurement_.emplace(plan);
+  }
+  FlowMeasurement& measurement = *measurement_;
   std::vector<double> y_unwrapped(n);
   std::vector<int> strip_of(n);
   auto msd_events = [&](std::int64_t k) {
@@ -178,21 +227,18 @@ RunData PlaneShear::run(const ProgressCallback& progress) {
     measurement.add_msd(k, y_unwrapped, strip_of);
   };
 
-  RunData data;
-  auto& series = data.series;
+  auto& series = series_;
   const std::int64_t series_every = std::max<std::int64_t>(measurement.sample_every(), meas_steps / 4000);
-  double height_sum = 0;
-  std::int64_t height_samples = 0;
-  msd_events(0);
-  for (std::int64_t k = 1; k <= meas_steps; ++k) {
+  if (meas_done_ == 0) msd_events(0);
+  for (std::int64_t k = meas_done_ + 1; k <= meas_steps; ++k) {
     const bool sample = measurement.is_sample(k);
     pressure_controlled_step(sample);
     if (sample) {
       const auto& box = engine_.box;
       const StripGrid grid{0.0, box.height / strips, strips, true};
       measurement.add_sample(k, grid, engine_.grains, engine_.records, n);
-      height_sum += box.height;
-      ++height_samples;
+      height_sum_ += box.height;
+      ++height_samples_;
       if (k % series_every == 0) {
         const double area = box.length * box.height;
         const double syy = normal_stress();
@@ -205,15 +251,21 @@ RunData PlaneShear::run(const ProgressCallback& progress) {
       }
     }
     msd_events(k);
-    if ((k & 255) == 0) report("measurement", double(steps_done_) / total_steps, false);
+    meas_done_ = k;
+    if ((k & 255) == 0) {
+      report("measurement", double(steps_done_) / total_steps, false);
+      offer_checkpoint(hook, seconds_since(t_start));
+    }
   }
 
   // results
-  const double mean_height = height_samples ? height_sum / double(height_samples) : engine_.box.height;
+  RunData data;
+  data.series = series_;
+  const double mean_height = height_samples_ ? height_sum_ / double(height_samples_) : engine_.box.height;
   const StripGrid mean_grid{0.0, mean_height / strips, strips, true};
   measurement.finish(data, mean_grid, shear_rate_ * mean_height, true, {}, warnings_);
 
-  const double wall = seconds_since(t_start);
+  const double wall = elapsed_before_ + seconds_since(t_start);
   data.stats.steps = steps_done_;
   data.stats.grains = std::int64_t(n);
   data.stats.wall_grains = 0;
@@ -228,4 +280,12 @@ RunData PlaneShear::run(const ProgressCallback& progress) {
   return data;
 }
 
+}  // namespace nlgran::dem
+
+namespace nlgran::dem {
+void PlaneShear::save(StateWriter& w) const { const_cast<PlaneShear*>(this)->state(w); }
+void PlaneShear::load(StateReader& r) {
+  state(r);
+  if (!r.at_end()) throw InputError("checkpoint: data left after the state (written by another version?)");
+}
 }  // namespace nlgran::dem

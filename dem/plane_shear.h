@@ -11,11 +11,15 @@
 // velocity profile imposed at its start) -> measurement (strip profiles every sample_interval,
 // MSD on the fly, series).
 #include <cstdint>
+#include <map>
+#include <optional>
 #include <random>
 
 #include "core/run_data.h"
 #include "core/scene.h"
+#include "dem/checkpoint_hook.h"
 #include "dem/engine.h"
+#include "dem/flow_measurement.h"
 #include "dem/lees_edwards.h"
 #include "dem/run_progress.h"
 
@@ -28,7 +32,12 @@ class PlaneShear {
   /// Packing and compaction; then run() or the benchmark's shear_steps().
   void prepare();
   /// The whole run: prepare (if not done), warm-up, measurement. Returns the measurements.
-  RunData run(const ProgressCallback& progress = {});
+  /// Offers checkpoints to `hook` after the compaction (throws RunStopped when it asks to stop).
+  RunData run(const ProgressCallback& progress = {}, const CheckpointHook& hook = {});
+
+  /// The complete state, for an exact resume (same scene, same thread count).
+  void save(StateWriter& w) const;
+  void load(StateReader& r);
 
   /// Sheared steps under pressure control, measuring nothing (benchmarks).
   void shear_steps(std::int64_t steps);
@@ -41,6 +50,9 @@ class PlaneShear {
   double normal_stress() const;
 
  private:
+  template <class A>
+  void state(A& a);
+  void offer_checkpoint(const CheckpointHook& hook, double elapsed_now);
   double pressure_scale(double tau) const;
   /// One engine step with the pressure control; `record`: keep the contacts for a sample.
   void pressure_controlled_step(bool record);
@@ -53,6 +65,13 @@ class PlaneShear {
   bool prepared_ = false, shearing_ = false;
   std::int64_t steps_done_ = 0;
   std::vector<std::string> warnings_;
+  // where the run is (checkpointed with the rest)
+  std::int64_t warm_done_ = 0, meas_done_ = 0;
+  std::optional<FlowMeasurement> measurement_;
+  std::map<std::string, std::vector<double>> series_;
+  double height_sum_ = 0;
+  std::int64_t height_samples_ = 0;
+  double elapsed_before_ = 0;
 };
 
 }  // namespace nlgran::dem

@@ -58,6 +58,12 @@ class StripProfiles {
 
   int blocks_with_data() const;
 
+  template <class A>
+  void state(A& a) {
+    a.tag("strip_profiles");
+    a.io(strips_), a.io(blocks_), a.io(length_), a.io(mean_width_sum_), a.io(mean_width_samples_), a.io(sums_);
+  }
+
  private:
   struct Sums {
     double samples = 0;

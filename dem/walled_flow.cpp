@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <sstream>
+#include <type_traits>
 
 #include "core/error.h"
 #include "dem/flow_measurement.h"
@@ -183,12 +184,56 @@ void WalledFlow::drive_steps(std::int64_t steps) {
   for (std::int64_t k = 0; k < steps; ++k) step(false);
 }
 
-RunData WalledFlow::run(const ProgressCallback& progress) {
+template <class A>
+void WalledFlow::state(A& a) {
+  a.tag("walled_flow");
+  a.io(bottom_), a.io(top_), a.io(flowing_), a.io(wall_radius_max_), a.io(prepared_), a.io(driving_);
+  a.io(steps_done_), a.io(compaction_time_), a.io(warnings_);
+  std::string rng_text;
+  if constexpr (std::is_same_v<A, StateWriter>) {
+    std::ostringstream o;
+    o << rng_;
+    rng_text = o.str();
+  }
+  a.io(rng_text);
+  if constexpr (std::is_same_v<A, StateReader>) {
+    std::istringstream i(rng_text);
+    i >> rng_;
+  }
+  engine_.state(a);
+  a.io(warm_done_), a.io(meas_done_), a.io(strips_), a.io(series_), a.io(separation_sum_), a.io(samples_);
+  a.io(elapsed_before_);
+  bool measuring = measurement_.has_value();
+  a.io(measuring);
+  if constexpr (std::is_same_v<A, StateReader>) {
+    if (measuring) measurement_.emplace(MeasurementPlan{});
+    else measurement_.reset();
+  }
+  if (measuring) measurement_->state(a);
+  a.tag("walled_flow_end");
+}
+
+void WalledFlow::offer_checkpoint(const CheckpointHook& hook, double elapsed_now) {
+  if (!hook.due || !hook.due()) return;
+  const double before = elapsed_before_;
+  elapsed_before_ = before + elapsed_now;  // the checkpoint carries the wall time spent so far
+  StateWriter w;
+  save(w);
+  elapsed_before_ = before;
+  hook.write(w);
+  if (hook.stop && hook.stop()) {
+    std::ostringstream o;
+    o << "stopped at t = " << double(steps_done_) * engine_.dt << " t_i (step " << steps_done_ << ")";
+    throw RunStopped(o.str());
+  }
+}
+
+RunData WalledFlow::run(const ProgressCallback& progress, const CheckpointHook& hook) {
   const auto t_start = Clock::now();
   const std::int64_t warm_steps = std::llround(scene_.run.warmup / engine_.dt);
   const std::int64_t meas_steps = std::max<std::int64_t>(1, std::llround(scene_.run.duration / engine_.dt));
   auto last_report = Clock::now();
-  std::int64_t steps_at_report = 0;
+  std::int64_t steps_at_report = steps_done_;
   auto report = [&](const char* phase, double done_fraction, bool force) {
     if (!progress) return;
     const double since = seconds_since(last_report);
@@ -209,26 +254,35 @@ RunData WalledFlow::run(const ProgressCallback& progress) {
   prepare();
   start_drive();
   const std::size_t n_all = engine_.grains.size();
-  const double total_steps = double(steps_done_ + warm_steps + meas_steps);
-  for (std::int64_t k = 0; k < warm_steps; ++k) {
+  const std::int64_t steps_before_warmup = steps_done_ - warm_done_ - meas_done_;
+  const double total_steps = double(steps_before_warmup + warm_steps + meas_steps);
+  for (; warm_done_ < warm_steps;) {
     step(false);
-    if ((k & 255) == 0) report("warmup", double(steps_done_) / total_steps, false);
+    ++warm_done_;
+    if ((warm_done_ & 255) == 0) {
+      report("warmup", double(steps_done_) / total_steps, false);
+      offer_checkpoint(hook, seconds_since(t_start));
+    }
   }
 
   // measurement
   const double w = scene_.measure.bin_width;
-  const int strips = std::max(1, int(std::lround(separation() / w)));
-  MeasurementPlan plan;
-  plan.strips = strips;
-  plan.length = scene_.box.length;
-  plan.steps = meas_steps;
-  plan.dt = engine_.dt;
-  plan.msd_origins = scene_.measure.msd_origins;
-  plan.msd_lags = scene_.measure.msd_lags;
-  plan.caging_alpha = scene_.measure.caging_alpha;
-  plan.seed = scene_.seed;
-  plan.blocks = kBlocks;
-  FlowMeasurement measurement(plan);
+  if (!measurement_) {
+    strips_ = std::max(1, int(std::lround(separation() / w)));
+    MeasurementPlan plan;
+    plan.strips = strips_;
+    plan.length = scene_.box.length;
+    plan.steps = meas_steps;
+    plan.dt = engine_.dt;
+    plan.msd_origins = scene_.measure.msd_origins;
+    plan.msd_lags = scene_.measure.msd_lags;
+    plan.caging_alpha = scene_.measure.caging_alpha;
+    plan.seed = scene_.seed;
+    plan.blocks = kBlocks;
+    measurement_.emplace(plan);
+  }
+  FlowMeasurement& measurement = *measurement_;
+  const int strips = strips_;
   const bool poiseuille = scene_.geometry == Geometry::poiseuille;
   std::vector<double> y_frame(flowing_);
   std::vector<int> strip_of(flowing_);
@@ -251,21 +305,18 @@ RunData WalledFlow::run(const ProgressCallback& progress) {
     measurement.add_msd(k, y_frame, strip_of);
   };
 
-  RunData data;
-  auto& series = data.series;
+  auto& series = series_;
   const std::int64_t series_every = std::max<std::int64_t>(measurement.sample_every(), meas_steps / 4000);
-  double separation_sum = 0;
-  std::int64_t samples = 0;
   const double L = scene_.box.length;
-  msd_events(0);
-  for (std::int64_t k = 1; k <= meas_steps; ++k) {
+  if (meas_done_ == 0) msd_events(0);
+  for (std::int64_t k = meas_done_ + 1; k <= meas_steps; ++k) {
     const bool sample = measurement.is_sample(k);
     step(sample);
     if (sample) {
       const StripGrid grid{bottom_.line, w, strips, false};
       measurement.add_sample(k, grid, engine_.grains, engine_.records, flowing_);
-      separation_sum += separation();
-      ++samples;
+      separation_sum_ += separation();
+      ++samples_;
       if (k % series_every == 0) {
         series["t"].push_back(double(steps_done_) * engine_.dt);
         series["top_wall_y"].push_back(top_.line);
@@ -280,12 +331,18 @@ RunData WalledFlow::run(const ProgressCallback& progress) {
       }
     }
     msd_events(k);
-    if ((k & 255) == 0) report("measurement", double(steps_done_) / total_steps, false);
+    meas_done_ = k;
+    if ((k & 255) == 0) {
+      report("measurement", double(steps_done_) / total_steps, false);
+      offer_checkpoint(hook, seconds_since(t_start));
+    }
   }
 
   // results
+  RunData data;
+  data.series = series_;
   const StripGrid mean_grid{0.0, w, strips, false};
-  const double mean_separation = samples ? separation_sum / double(samples) : separation();
+  const double mean_separation = samples_ ? separation_sum_ / double(samples_) : separation();
   std::vector<double> max_displacement(static_cast<std::size_t>(strips));
   for (int s = 0; s < strips; ++s) {
     const double yc = (s + 0.5) * w;
@@ -294,20 +351,21 @@ RunData WalledFlow::run(const ProgressCallback& progress) {
   measurement.finish(data, mean_grid, std::nullopt, false, max_displacement, warnings_);
 
   // steadiness: the walls and the kinetic energy in the first and last quarter of the measurement
-  if (series["t"].size() >= 8) {
+  if (data.series["t"].size() >= 8) {
     auto quarter_mean = [&](const std::vector<double>& v, bool last) {
       const std::size_t q = v.size() / 4;
       double s = 0;
       for (std::size_t i = 0; i < q; ++i) s += v[last ? v.size() - 1 - i : i];
       return s / double(q);
     };
-    const double ds = quarter_mean(series["separation"], true) - quarter_mean(series["separation"], false);
+    const double ds = quarter_mean(data.series["separation"], true) - quarter_mean(data.series["separation"], false);
     if (std::fabs(ds) > 0.25) {
       std::ostringstream o;
       o << "not steady: the wall separation changed by " << ds << " d between the first and last quarter";
       warnings_.push_back(o.str());
     }
-    const double e0 = quarter_mean(series["kinetic_energy"], false), e1 = quarter_mean(series["kinetic_energy"], true);
+    const double e0 = quarter_mean(data.series["kinetic_energy"], false),
+                 e1 = quarter_mean(data.series["kinetic_energy"], true);
     if (e0 > 0 && (e1 / e0 > 1.3 || e1 / e0 < 1 / 1.3)) {
       std::ostringstream o;
       o << "not steady: the kinetic energy changed by " << 100 * (e1 / e0 - 1) << "% between the first and last quarter";
@@ -315,7 +373,7 @@ RunData WalledFlow::run(const ProgressCallback& progress) {
     }
   }
 
-  const double wall = seconds_since(t_start);
+  const double wall = elapsed_before_ + seconds_since(t_start);
   data.stats.steps = steps_done_;
   data.stats.grains = std::int64_t(flowing_);
   data.stats.wall_grains = std::int64_t(n_all - flowing_);
@@ -330,4 +388,12 @@ RunData WalledFlow::run(const ProgressCallback& progress) {
   return data;
 }
 
+}  // namespace nlgran::dem
+
+namespace nlgran::dem {
+void WalledFlow::save(StateWriter& w) const { const_cast<WalledFlow*>(this)->state(w); }
+void WalledFlow::load(StateReader& r) {
+  state(r);
+  if (!r.at_end()) throw InputError("checkpoint: data left after the state (written by another version?)");
+}
 }  // namespace nlgran::dem

@@ -12,13 +12,17 @@
 // Guards: NaN/inf, a grain through a wall, walls meeting, overlap > 0.1 d: SimulationError with
 // the step, the grain and what happened.
 #include <cstdint>
+#include <map>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "core/run_data.h"
 #include "core/scene.h"
+#include "dem/checkpoint_hook.h"
 #include "dem/engine.h"
+#include "dem/flow_measurement.h"
 #include "dem/periodic_x_box.h"
 #include "dem/run_progress.h"
 #include "dem/uniform_body_force.h"
@@ -33,8 +37,14 @@ class WalledFlow {
 
   /// Packing, walls and compaction under P_w.
   void prepare();
-  /// The whole run: prepare (if not done), warm-up, measurement.
-  RunData run(const ProgressCallback& progress = {});
+  /// The whole run: prepare (if not done), warm-up, measurement. Offers checkpoints to `hook`
+  /// after the compaction (throws RunStopped when the hook asks to stop).
+  RunData run(const ProgressCallback& progress = {}, const CheckpointHook& hook = {});
+
+  /// The complete state, for an exact resume: load into a driver built from the same scene with
+  /// the same thread count, then run() continues where the checkpoint was taken.
+  void save(StateWriter& w) const;
+  void load(StateReader& r);
   /// Driven steps measuring nothing (benchmarks).
   void drive_steps(std::int64_t steps);
 
@@ -61,6 +71,10 @@ class WalledFlow {
   void step(bool record);
   void check_guards() const;
 
+  template <class A>
+  void state(A& a);
+  void offer_checkpoint(const CheckpointHook& hook, double elapsed_now);
+
   Scene scene_;
   FlowEngine engine_;
   std::mt19937_64 rng_;
@@ -71,6 +85,14 @@ class WalledFlow {
   std::int64_t steps_done_ = 0;
   double compaction_time_ = 0;
   std::vector<std::string> warnings_;
+  // where the run is (checkpointed with the rest)
+  std::int64_t warm_done_ = 0, meas_done_ = 0;
+  std::optional<FlowMeasurement> measurement_;
+  int strips_ = 0;
+  std::map<std::string, std::vector<double>> series_;
+  double separation_sum_ = 0;
+  std::int64_t samples_ = 0;
+  double elapsed_before_ = 0;  ///< wall seconds of the run's earlier segments (before a resume)
 };
 
 }  // namespace nlgran::dem

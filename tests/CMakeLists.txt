@@ -29,3 +29,7 @@ set_tests_properties(validation_plane_shear_local_law PROPERTIES LABELS validati
 # run -> predict -> compare on a tiny flow; the report's schema; a broken run file.
 add_test(NAME cli_compare COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_compare.sh $<TARGET_FILE:nlgran>
          ${CMAKE_CURRENT_SOURCE_DIR}/data)
+
+# Stop a real run with SIGINT, resume it: identical to a run never stopped.
+add_test(NAME cli_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_resume.sh $<TARGET_FILE:nlgran>
+         ${CMAKE_CURRENT_SOURCE_DIR}/data)
