@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "dem/diffusivity_fit.h"
 
@@ -47,7 +48,7 @@ void FlowMeasurement::finish(RunData& data, const StripGrid& mean_grid, std::opt
   data.msd = msd_.table();
 
   const std::size_t lags = data.msd.t.size();
-  ProfileColumn diff, caged, alpha_min, t_min, t_max;
+  ProfileColumn diff, diffusive, caged, alpha_min, t_min, t_max;
   const auto& shear_col = data.profiles.columns.at("shear_rate");
   for (int s = 0; s < plan_.strips; ++s) {
     std::vector<double> curve(data.msd.value.begin() + std::ptrdiff_t(std::size_t(s) * lags),
@@ -60,13 +61,20 @@ void FlowMeasurement::finish(RunData& data, const StripGrid& mean_grid, std::opt
     if (!max_displacement.empty()) c.max_displacement = max_displacement[std::size_t(s)];
     const DiffusivityFit fit = fit_diffusivity(data.msd.t, curve, groups, c);
     const std::int64_t count = lags ? data.msd.count[std::size_t(s) * lags + lags - 1] : 0;
-    diff.value.push_back(fit.value), diff.err.push_back(fit.err), diff.count.push_back(count);
+    // No diffusive window (or a fit that is not positive): no estimate, NaN, rather than a number
+    // that looks like one (the strip next to a wall, caged in its roughness, gave D < 0).
+    const bool estimate = fit.diffusive && fit.value > 0;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    diff.value.push_back(estimate ? fit.value : nan), diff.err.push_back(estimate ? fit.err : nan);
+    diff.count.push_back(count);
+    diffusive.value.push_back(estimate ? 1 : 0), diffusive.err.push_back(0), diffusive.count.push_back(count);
     caged.value.push_back(fit.caged ? 1 : 0), caged.err.push_back(0), caged.count.push_back(count);
     alpha_min.value.push_back(fit.alpha_min), alpha_min.err.push_back(0), alpha_min.count.push_back(count);
     t_min.value.push_back(fit.t_min), t_min.err.push_back(0), t_min.count.push_back(fit.lags_used);
     t_max.value.push_back(fit.t_max), t_max.err.push_back(0), t_max.count.push_back(fit.lags_used);
   }
   data.profiles.columns["diffusivity"] = diff;
+  data.profiles.columns["diffusive"] = diffusive;
   data.profiles.columns["caged"] = caged;
   data.profiles.columns["alpha_min"] = alpha_min;
   data.profiles.columns["diffusivity_t_min"] = t_min;
