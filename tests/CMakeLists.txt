@@ -33,3 +33,11 @@ add_test(NAME cli_compare COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_compare.sh $<T
 # Stop a real run with SIGINT, resume it: identical to a run never stopped.
 add_test(NAME cli_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_resume.sh $<TARGET_FILE:nlgran>
          ${CMAKE_CURRENT_SOURCE_DIR}/data)
+add_test(NAME validation_walled_flows
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/validation/walled_flows.sh $<TARGET_FILE:nlgran>
+                 ${PROJECT_SOURCE_DIR}/scenes/validation ${CMAKE_BINARY_DIR}/validation)
+set_tests_properties(validation_walled_flows PROPERTIES LABELS validation TIMEOUT 7200)
+
+# Every shipped scene is valid.
+add_test(NAME scenes_valid COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scenes_valid.sh $<TARGET_FILE:nlgran>
+         ${PROJECT_SOURCE_DIR}/scenes)
