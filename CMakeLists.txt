@@ -49,6 +49,7 @@ add_library(nlgran_dem
   dem/local_law_fit.cpp
   dem/flow_measurement.cpp
   dem/rough_wall.cpp
+  dem/cage_tracker.cpp
   dem/walled_flow.cpp)
 target_include_directories(nlgran_dem PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(nlgran_dem PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen)

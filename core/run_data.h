@@ -54,6 +54,13 @@ struct RunData {
   std::map<std::string, double> diffusivity_window;     ///< bulk fit: t_min, t_max
   RunStats stats;
   std::vector<std::string> warnings;
+  /// Optional (measure.trajectory_every > 0): frames of every flowing grain, by grain id:
+  /// t [frame], x and y [frame * grains + id] (x wrapped into [0, L); y from the profile origin).
+  std::vector<double> trajectory_t, trajectory_x, trajectory_y;
+  std::int64_t trajectory_grains = 0;
+  /// Optional (measure.cage_events): cage escapes, t, grain id, y.
+  std::vector<double> event_t, event_y;
+  std::vector<std::int64_t> event_grain;
 };
 
 }  // namespace nlgran

@@ -60,6 +60,18 @@ void write_run_file(const std::string& path, const Scene& scene, const RunData& 
       h5::Handle s = f.group("series");
       for (const auto& [name, v] : data.series) s.write(name, v);
     }
+    if (!data.trajectory_t.empty()) {
+      h5::Handle t = f.group("trajectory");
+      t.write("t", data.trajectory_t);
+      t.write("x", data.trajectory_x, data.trajectory_t.size());
+      t.write("y", data.trajectory_y, data.trajectory_t.size());
+    }
+    if (!data.event_t.empty()) {
+      h5::Handle e = f.group("events");
+      e.write("t", data.event_t);
+      e.write("grain", data.event_grain);
+      e.write("y", data.event_y);
+    }
   });
 }
 

@@ -31,9 +31,31 @@ FlowMeasurement::FlowMeasurement(const MeasurementPlan& plan)
       msd_(schedule_of(plan), rng_) {}
 
 void FlowMeasurement::add_sample(std::int64_t k, const StripGrid& grid, const Grains& grains,
-                                 const std::vector<ContactRecord>& contacts, std::size_t counted) {
+                                 const std::vector<ContactRecord>& contacts, std::size_t counted, double y_origin) {
   const int block = int(std::min<std::int64_t>(plan_.blocks - 1, (k - 1) * plan_.blocks / plan_.steps));
   profiles_.add_sample(block, grid, grains, contacts, counted);
+  const double t = double(k) * plan_.dt;
+  if (cage_events_) cages_.sample(t, grid, grains, counted, y_origin);
+  if (trajectory_every_ > 0 && (k / sample_every_) % trajectory_every_ == 0) {
+    trajectory_t_.push_back(t);
+    const std::size_t base = trajectory_x_.size();
+    trajectory_x_.resize(base + std::size_t(trajectory_grains_));
+    trajectory_y_.resize(base + std::size_t(trajectory_grains_));
+    for (std::size_t i = 0; i < counted; ++i) {
+      trajectory_x_[base + grains.id[i]] = grains.x[i];
+      trajectory_y_[base + grains.id[i]] = grains.y[i] - y_origin;
+    }
+  }
+}
+
+void FlowMeasurement::enable_cage_events(std::size_t grains, double cage_radius) {
+  cage_events_ = true;
+  cages_ = CageTracker(grains, plan_.strips, cage_radius, double(sample_every_) * plan_.dt);
+}
+
+void FlowMeasurement::enable_trajectory(double every, std::size_t grains) {
+  trajectory_every_ = std::max<std::int64_t>(1, std::llround(every / (double(sample_every_) * plan_.dt)));
+  trajectory_grains_ = std::int64_t(grains);
 }
 
 void FlowMeasurement::add_msd(std::int64_t k, const std::vector<double>& y_by_id, const std::vector<int>& strip_by_id) {
@@ -75,6 +97,18 @@ void FlowMeasurement::finish(RunData& data, const StripGrid& mean_grid, std::opt
   }
   data.profiles.columns["diffusivity"] = diff;
   data.profiles.columns["diffusive"] = diffusive;
+  if (cage_events_) {
+    data.profiles.columns["cage_escape_rate"] = cages_.rate();
+    for (const CageEvent& e : cages_.events()) {
+      data.event_t.push_back(e.t);
+      data.event_y.push_back(e.y);
+      data.event_grain.push_back(e.grain);
+    }
+  }
+  data.trajectory_t = trajectory_t_;
+  data.trajectory_x = trajectory_x_;
+  data.trajectory_y = trajectory_y_;
+  data.trajectory_grains = trajectory_grains_;
   data.profiles.columns["caged"] = caged;
   data.profiles.columns["alpha_min"] = alpha_min;
   data.profiles.columns["diffusivity_t_min"] = t_min;

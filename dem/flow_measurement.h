@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/run_data.h"
+#include "dem/cage_tracker.h"
 #include "dem/force_loop.h"
 #include "dem/grains.h"
 #include "dem/msd_recorder.h"
@@ -36,9 +37,15 @@ class FlowMeasurement {
   /// Is step k (1..steps) a profile sample? The contacts of sampled steps must be recorded.
   bool is_sample(std::int64_t k) const { return k % sample_every_ == 0; }
   std::int64_t sample_every() const { return sample_every_; }
-  /// Add the state after step k: grains [0, counted) and the contacts of that force pass.
+  /// Add the state after step k: grains [0, counted) and the contacts of that force pass;
+  /// `y_origin`: the y the profiles are measured from (cage events and trajectories use it).
   void add_sample(std::int64_t k, const StripGrid& grid, const Grains& grains,
-                  const std::vector<ContactRecord>& contacts, std::size_t counted);
+                  const std::vector<ContactRecord>& contacts, std::size_t counted, double y_origin = 0);
+
+  /// Optional outputs: cage-escape events (rate per strip in the profiles) and trajectory frames
+  /// every `every` t_i (rounded to whole sample intervals).
+  void enable_cage_events(std::size_t grains, double cage_radius);
+  void enable_trajectory(double every, std::size_t grains);
 
   /// Does the MSD need positions at step k (0..steps)?
   bool msd_due(std::int64_t k) const { return msd_.next_step() == k; }
@@ -57,6 +64,9 @@ class FlowMeasurement {
     a.io(plan_), a.io(sample_every_);
     profiles_.state(a);
     msd_.state(a);
+    a.io(cage_events_);
+    cages_.state(a);
+    a.io(trajectory_every_), a.io(trajectory_grains_), a.io(trajectory_t_), a.io(trajectory_x_), a.io(trajectory_y_);
   }
 
  private:
@@ -65,6 +75,11 @@ class FlowMeasurement {
   StripProfiles profiles_;
   std::mt19937_64 rng_;
   MsdRecorder msd_;
+  bool cage_events_ = false;
+  CageTracker cages_;
+  std::int64_t trajectory_every_ = 0;  ///< in samples; 0 = off
+  std::int64_t trajectory_grains_ = 0;
+  std::vector<double> trajectory_t_, trajectory_x_, trajectory_y_;
 };
 
 }  // namespace nlgran::dem

@@ -211,6 +211,8 @@ RunData PlaneShear::run(const ProgressCallback& progress, const CheckpointHook& 
     plan.seed = scene_.seed;
     plan.blocks = kBlocks;
     measurement_.emplace(plan);
+    if (scene_.measure.cage_events) measurement_->enable_cage_events(n, scene_.measure.cage_radius);
+    if (scene_.measure.trajectory_every > 0) measurement_->enable_trajectory(scene_.measure.trajectory_every, n);
   }
   FlowMeasurement& measurement = *measurement_;
   std::vector<double> y_unwrapped(n);

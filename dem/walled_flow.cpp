@@ -280,6 +280,8 @@ RunData WalledFlow::run(const ProgressCallback& progress, const CheckpointHook& 
     plan.seed = scene_.seed;
     plan.blocks = kBlocks;
     measurement_.emplace(plan);
+    if (scene_.measure.cage_events) measurement_->enable_cage_events(flowing_, scene_.measure.cage_radius);
+    if (scene_.measure.trajectory_every > 0) measurement_->enable_trajectory(scene_.measure.trajectory_every, flowing_);
   }
   FlowMeasurement& measurement = *measurement_;
   const int strips = strips_;
@@ -314,7 +316,7 @@ RunData WalledFlow::run(const ProgressCallback& progress, const CheckpointHook& 
     step(sample);
     if (sample) {
       const StripGrid grid{bottom_.line, w, strips, false};
-      measurement.add_sample(k, grid, engine_.grains, engine_.records, flowing_);
+      measurement.add_sample(k, grid, engine_.grains, engine_.records, flowing_, bottom_.line);
       separation_sum_ += separation();
       ++samples_;
       if (k % series_every == 0) {

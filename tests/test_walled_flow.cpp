@@ -93,3 +93,23 @@ TEST_CASE("Poiseuille flow has a shear stress linear in y with slope phi G", "[d
   // Walls fixed in x; the flow goes +x.
   CHECK(mean_in(d.profiles, "vx", 5.0, H) > 0);
 }
+
+TEST_CASE("cage escapes and trajectories are recorded when the scene asks", "[dem][walls]") {
+  Scene s = walled(Geometry::plane_shear_gravity, 14, 0.05, 0.316, 40);
+  s.measure.cage_events = true;
+  s.measure.trajectory_every = 2.0;
+  dem::WalledFlow sim(s, 1);
+  const RunData d = sim.run();
+  // frames every 2 t_i over 40 t_i, each with every flowing grain
+  CHECK(d.trajectory_t.size() == Approx(20).margin(1));
+  CHECK(d.trajectory_x.size() == d.trajectory_t.size() * std::size_t(d.trajectory_grains));
+  CHECK(d.trajectory_grains == d.stats.grains);
+  // escapes happen, faster where the flow is faster (top half against bottom half)
+  REQUIRE(!d.event_t.empty());
+  const auto& nu = d.profiles.columns.at("cage_escape_rate").value;
+  double bottom = 0, top = 0;
+  for (std::size_t k = 1; k + 1 < nu.size(); ++k) (k < nu.size() / 2 ? bottom : top) += nu[k];
+  INFO("escape rate bottom half " << bottom << " top half " << top);
+  CHECK(top > bottom);
+  for (std::size_t e = 1; e < d.event_t.size(); ++e) REQUIRE(d.event_t[e] >= d.event_t[e - 1]);
+}
