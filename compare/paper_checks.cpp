@@ -68,6 +68,16 @@ PaperChecks paper_checks(const ProfileTable& dem, const ScoreOptions& o) {
   out.values["caged_fraction_above"] = above ? double(caged_above) / above : nan;
   out.values["mu_0_from_caging"] =
       mu_caged_max >= 0 && std::isfinite(mu_free_min) ? 0.5 * (mu_caged_max + mu_free_min) : nan;
+  // cage escapes (when the run recorded them): nu / shear rate, the study's claim nu ~ shear rate
+  if (const auto* nu = column(dem, "cage_escape_rate")) {
+    std::vector<double> below_ratio, above_ratio;
+    for (std::size_t k : scored_strips(dem, o)) {
+      const double g = std::fabs((*rate)[k]);
+      if ((*nu)[k] > 0 && g > 0) ((*mu)[k] > o.mu_s ? above_ratio : below_ratio).push_back((*nu)[k] / g);
+    }
+    out.values["nu_over_shear_rate_below"] = median(below_ratio);
+    out.values["nu_over_shear_rate_above"] = median(above_ratio);
+  }
   out.strips["above"] = above;
   out.strips["below"] = below;
   out.strips["low_I"] = int(I_low.size());

@@ -4,7 +4,8 @@
 //   the log-log slopes of dv t_i / d against I at low (I < 1e-2) and high I (t_i = d sqrt(rho /
 //   sigma_yy) of the strip; the study finds ~0 below yield and ~1 at high I), the fraction of
 //   caged strips below and above yield, and mu_0 from where caging starts (midway between the
-//   largest mu of a caged strip and the smallest mu above it of a strip that is not caged).
+//   largest mu of a caged strip and the smallest mu above it of a strip that is not caged), and
+//   with cage-escape events recorded, the medians of nu / shear rate below and above yield.
 // Values are NaN where a check has no strips.
 #include <map>
 #include <string>

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "core/error.h"
 #include "dem/walled_flow.h"
 
 using namespace nlgran;
@@ -112,4 +113,20 @@ TEST_CASE("cage escapes and trajectories are recorded when the scene asks", "[de
   INFO("escape rate bottom half " << bottom << " top half " << top);
   CHECK(top > bottom);
   for (std::size_t e = 1; e < d.event_t.size(); ++e) REQUIRE(d.event_t[e] >= d.event_t[e - 1]);
+}
+
+TEST_CASE("a guard stops a run that overlaps too much with one clear message", "[dem][walls]") {
+  // E/P_w = 10: grains overlap by ~P_w d / E = 0.1 d under the wall pressure alone.
+  Scene s = walled(Geometry::poiseuille, 14, 0.05, 0.0, 10);
+  s.grains.stiffness = 10;
+  dem::WalledFlow sim(s, 1);
+  try {
+    sim.run();
+    FAIL("the run did not stop");
+  } catch (const SimulationError& e) {
+    const std::string m = e.what();
+    INFO(m);
+    CHECK(m.rfind("step ", 0) == 0);
+    CHECK(m.find("overlap") != std::string::npos);
+  }
 }
