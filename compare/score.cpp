@@ -1,5 +1,7 @@
 #include "compare/score.h"
 
+#include "continuum/interpolate.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -18,13 +20,7 @@ std::vector<std::size_t> scored_strips(const ProfileTable& dem, const ScoreOptio
 }
 
 double model_at(const std::vector<double>& y, const std::vector<double>& v, double at) {
-  if (y.empty()) return std::numeric_limits<double>::quiet_NaN();
-  auto it = std::lower_bound(y.begin(), y.end(), at);
-  if (it == y.begin()) return v.front();
-  if (it == y.end()) return v.back();
-  const std::size_t k = std::size_t(it - y.begin());
-  const double t = (at - y[k - 1]) / (y[k] - y[k - 1]);
-  return (1 - t) * v[k - 1] + t * v[k];
+  return continuum::interpolate_linear(y, v, at);
 }
 
 LogRms log_rms(const ProfileTable& dem, const std::string& name, const std::vector<double>& model,

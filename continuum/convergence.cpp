@@ -1,5 +1,7 @@
 #include "continuum/convergence.h"
 
+#include "continuum/interpolate.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -21,16 +23,6 @@ double time_per_solve(const std::function<void()>& solve, double min_seconds) {
   return elapsed / runs;
 }
 
-namespace {
-double interpolate(const std::vector<double>& x, const std::vector<double>& f, double xi) {
-  auto it = std::lower_bound(x.begin(), x.end(), xi);
-  if (it == x.begin()) return f.front();
-  if (it == x.end()) return f.back();
-  const std::size_t k = std::size_t(it - x.begin());
-  const double w = (xi - x[k - 1]) / (x[k] - x[k - 1]);
-  return (1 - w) * f[k - 1] + w * f[k];
-}
-}  // namespace
 
 std::vector<ConvergenceRow> convergence_study(const std::string& model, const PredictOnGrid& predict,
                                               const std::vector<int>& grids, const AnalyticShearRate& analytic) {
@@ -51,7 +43,7 @@ std::vector<ConvergenceRow> convergence_study(const std::string& model, const Pr
     row.runtime_seconds = time_per_solve([&] { m = predict(grids[k]); });
     double err = 0, scale = 0;
     for (std::size_t i = 0; i < m.y.size(); ++i) {
-      const double ref = analytic ? analytic(m.y[i]) : interpolate(reference.y, reference.shear_rate, m.y[i]);
+      const double ref = analytic ? analytic(m.y[i]) : interpolate_linear(reference.y, reference.shear_rate, m.y[i]);
       err = std::max(err, std::fabs(m.shear_rate[i] - ref));
       scale = std::max(scale, std::fabs(ref));
     }

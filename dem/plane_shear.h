@@ -52,7 +52,6 @@ class PlaneShear {
  private:
   template <class A>
   void state(A& a);
-  void offer_checkpoint(const CheckpointHook& hook, double elapsed_now);
   double pressure_scale(double tau) const;
   /// One engine step with the pressure control; `record`: keep the contacts for a sample.
   void pressure_controlled_step(bool record);

@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "dem/flow_measurement.h"
+#include "dem/run_phase.h"
 #include "dem/packing.h"
 #include "dem/restitution.h"
 #include "dem/rough_wall.h"
@@ -15,8 +16,6 @@
 namespace nlgran::dem {
 
 namespace {
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 constexpr double kMaxOverlap = 0.1;  // d
 constexpr int kBlocks = 10;
 constexpr double kWallGap = 0.05;    // d, between the loose packing and the wall grains' tops
@@ -189,66 +188,20 @@ void WalledFlow::state(A& a) {
   a.tag("walled_flow");
   a.io(bottom_), a.io(top_), a.io(flowing_), a.io(wall_radius_max_), a.io(prepared_), a.io(driving_);
   a.io(steps_done_), a.io(compaction_time_), a.io(warnings_);
-  std::string rng_text;
-  if constexpr (std::is_same_v<A, StateWriter>) {
-    std::ostringstream o;
-    o << rng_;
-    rng_text = o.str();
-  }
-  a.io(rng_text);
-  if constexpr (std::is_same_v<A, StateReader>) {
-    std::istringstream i(rng_text);
-    i >> rng_;
-  }
+  archive_rng(a, rng_);
   engine_.state(a);
   a.io(warm_done_), a.io(meas_done_), a.io(strips_), a.io(series_), a.io(separation_sum_), a.io(samples_);
   a.io(elapsed_before_);
-  bool measuring = measurement_.has_value();
-  a.io(measuring);
-  if constexpr (std::is_same_v<A, StateReader>) {
-    if (measuring) measurement_.emplace(MeasurementPlan{});
-    else measurement_.reset();
-  }
-  if (measuring) measurement_->state(a);
+  archive_measurement(a, measurement_);
   a.tag("walled_flow_end");
 }
 
-void WalledFlow::offer_checkpoint(const CheckpointHook& hook, double elapsed_now) {
-  if (!hook.due || !hook.due()) return;
-  const double before = elapsed_before_;
-  elapsed_before_ = before + elapsed_now;  // the checkpoint carries the wall time spent so far
-  StateWriter w;
-  save(w);
-  elapsed_before_ = before;
-  hook.write(w);
-  if (hook.stop && hook.stop()) {
-    std::ostringstream o;
-    o << "stopped at t = " << double(steps_done_) * engine_.dt << " t_i (step " << steps_done_ << ")";
-    throw RunStopped(o.str());
-  }
-}
-
 RunData WalledFlow::run(const ProgressCallback& progress, const CheckpointHook& hook) {
-  const auto t_start = Clock::now();
   const std::int64_t warm_steps = std::llround(scene_.run.warmup / engine_.dt);
   const std::int64_t meas_steps = std::max<std::int64_t>(1, std::llround(scene_.run.duration / engine_.dt));
-  auto last_report = Clock::now();
-  std::int64_t steps_at_report = steps_done_;
-  auto report = [&](const char* phase, double done_fraction, bool force) {
-    if (!progress) return;
-    const double since = seconds_since(last_report);
-    if (!force && since < 0.5) return;
-    RunProgress p;
-    p.phase = phase;
-    p.fraction = done_fraction;
-    p.simulated_time = double(steps_done_) * engine_.dt;
-    p.particle_steps_per_second =
-        since > 0 ? double(engine_.grains.size()) * double(steps_done_ - steps_at_report) / since : 0;
-    const double elapsed = seconds_since(t_start);
-    p.seconds_left = done_fraction > 0 ? elapsed * (1 - done_fraction) / done_fraction : 0;
-    progress(p);
-    last_report = Clock::now();
-    steps_at_report = steps_done_;
+  ProgressReporter reporter(progress, steps_done_);
+  auto report = [&](const char* phase, double fraction, bool force) {
+    reporter(phase, fraction, force, steps_done_, engine_.dt, engine_.grains.size());
   };
   report("compaction", 0, true);
   prepare();
@@ -261,7 +214,7 @@ RunData WalledFlow::run(const ProgressCallback& progress, const CheckpointHook& 
     ++warm_done_;
     if ((warm_done_ & 255) == 0) {
       report("warmup", double(steps_done_) / total_steps, false);
-      offer_checkpoint(hook, seconds_since(t_start));
+      offer_checkpoint(*this, hook, elapsed_before_, reporter.elapsed(), steps_done_, engine_.dt);
     }
   }
 
@@ -269,19 +222,7 @@ RunData WalledFlow::run(const ProgressCallback& progress, const CheckpointHook& 
   const double w = scene_.measure.bin_width;
   if (!measurement_) {
     strips_ = std::max(1, int(std::lround(separation() / w)));
-    MeasurementPlan plan;
-    plan.strips = strips_;
-    plan.length = scene_.box.length;
-    plan.steps = meas_steps;
-    plan.dt = engine_.dt;
-    plan.msd_origins = scene_.measure.msd_origins;
-    plan.msd_lags = scene_.measure.msd_lags;
-    plan.caging_alpha = scene_.measure.caging_alpha;
-    plan.seed = scene_.seed;
-    plan.blocks = kBlocks;
-    measurement_.emplace(plan);
-    if (scene_.measure.cage_events) measurement_->enable_cage_events(flowing_, scene_.measure.cage_radius);
-    if (scene_.measure.trajectory_every > 0) measurement_->enable_trajectory(scene_.measure.trajectory_every, flowing_);
+    start_measurement(measurement_, scene_, measurement_plan(scene_, strips_, meas_steps, engine_.dt, kBlocks), flowing_);
   }
   FlowMeasurement& measurement = *measurement_;
   const int strips = strips_;
@@ -336,7 +277,7 @@ RunData WalledFlow::run(const ProgressCallback& progress, const CheckpointHook& 
     meas_done_ = k;
     if ((k & 255) == 0) {
       report("measurement", double(steps_done_) / total_steps, false);
-      offer_checkpoint(hook, seconds_since(t_start));
+      offer_checkpoint(*this, hook, elapsed_before_, reporter.elapsed(), steps_done_, engine_.dt);
     }
   }
 
@@ -375,16 +316,8 @@ RunData WalledFlow::run(const ProgressCallback& progress, const CheckpointHook& 
     }
   }
 
-  const double wall = elapsed_before_ + seconds_since(t_start);
-  data.stats.steps = steps_done_;
-  data.stats.grains = std::int64_t(flowing_);
-  data.stats.wall_grains = std::int64_t(n_all - flowing_);
-  data.stats.dt = engine_.dt;
-  data.stats.simulated_time = double(steps_done_) * engine_.dt;
-  data.stats.measured_time = double(meas_steps) * engine_.dt;
-  data.stats.wall_seconds = wall;
-  data.stats.threads = engine_.threads();
-  data.stats.particle_steps_per_second = wall > 0 ? double(n_all) * double(steps_done_) / wall : 0;
+  data.stats = run_stats(steps_done_, flowing_, n_all - flowing_, engine_.dt, meas_steps,
+                         elapsed_before_ + reporter.elapsed(), engine_.threads());
   data.warnings = warnings_;
   report("done", 1.0, true);
   return data;

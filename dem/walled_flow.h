@@ -73,7 +73,6 @@ class WalledFlow {
 
   template <class A>
   void state(A& a);
-  void offer_checkpoint(const CheckpointHook& hook, double elapsed_now);
 
   Scene scene_;
   FlowEngine engine_;

@@ -12,15 +12,20 @@
 using namespace nlgran;
 
 namespace {
-// Strips of width 1 over a PSG flow of height 30 carrying the statics of the ngf prediction with
-// A = a_true; I and D of that prediction with 5% log-normal noise and 5% error bars.
-RunData synthetic_psg_run(double a_true, std::uint64_t seed) {
+Scene psg_scene(double A) {
   Scene scene;
   scene.geometry = Geometry::plane_shear_gravity;
   scene.box.height = 30;
   scene.drive.gravity = 0.019;
   scene.drive.wall_velocity = 0.316;
-  scene.model.A = a_true;
+  scene.model.A = A;
+  return scene;
+}
+
+// Strips of width 1 over a PSG flow of height 30 carrying the statics of the ngf prediction with
+// A = a_true; I and D of that prediction with 5% log-normal noise and 5% error bars.
+RunData synthetic_psg_run(double a_true, std::uint64_t seed) {
+  const Scene scene = psg_scene(a_true);
   const ModelPrediction truth = continuum::predict_from_scene(continuum::Model::ngf, scene, 3000);
   const double tau = truth.parameters.at("wall_shear_stress");
   std::mt19937_64 rng(seed);
@@ -60,12 +65,7 @@ RunData synthetic_psg_run(double a_true, std::uint64_t seed) {
 TEST_CASE("compare recovers A and ranks the generating model first", "[compare]") {
   const double a_true = 0.5;
   const RunData run = synthetic_psg_run(a_true, 3);
-  Scene scene;
-  scene.geometry = Geometry::plane_shear_gravity;
-  scene.box.height = 30;
-  scene.drive.gravity = 0.019;
-  scene.drive.wall_velocity = 0.316;
-  scene.model.A = a_true;
+  const Scene scene = psg_scene(a_true);
   const auto r = compare::compare_run(run, scene, continuum::all_model_names(), false, 400);
   INFO("fitted A = " << r.A.value << " +- " << r.A.err << " chi2/dof " << r.A.chi2_per_dof);
   CHECK(r.A.ok);
@@ -84,10 +84,6 @@ TEST_CASE("compare recovers A and ranks the generating model first", "[compare]"
 TEST_CASE("compare names a missing dataset", "[compare]") {
   RunData run = synthetic_psg_run(0.5, 4);
   run.profiles.columns.erase("diffusivity");
-  Scene scene;
-  scene.geometry = Geometry::plane_shear_gravity;
-  scene.box.height = 30;
-  scene.drive.gravity = 0.019;
-  scene.drive.wall_velocity = 0.316;
+  const Scene scene = psg_scene(0.8);
   CHECK_THROWS_WITH(compare::compare_run(run, scene, {"ngf"}, false, 100), "missing dataset /profiles/diffusivity");
 }
