@@ -3,6 +3,7 @@
 // SIGINT/SIGTERM (then stops with exit code 130); --resume continues from the checkpoint.
 #include <omp.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 
@@ -41,7 +42,13 @@ int run_command(const RunOptions& o) {
     f.close();
     std::remove(probe.c_str());
   }
-  int threads = o.threads > 0 ? o.threads : omp_get_max_threads();
+  // Default threads: all cores, but one per ~800 grains at most: 2 threads made the demo's 422
+  // grains slower (18.3 s against 11.8 s) and PSG H = 30 (1232 grains) faster (3.9e7 against
+  // 2.9e7 grain-steps/s).
+  const double grains_expected = scene.box.packing_fraction * scene.box.length * scene.box.height /
+                                 (0.785398 * (1 + scene.grains.polydispersity * scene.grains.polydispersity / 3));
+  int threads = o.threads > 0 ? o.threads
+                              : std::max(1, std::min(omp_get_max_threads(), int(grains_expected / 800)));
   const std::string checkpoint = checkpoint_path(o.output);
   std::optional<StateReader> resume;
   if (o.resume) {
@@ -123,7 +130,7 @@ void add_run_command(CLI::App& app, Action& action) {
   CLI::App* cmd = app.add_subcommand("run", "Run a DEM simulation of a scene and write a run file");
   cmd->add_option("scene", opts->scene, "Scene file (TOML)")->required()->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", opts->output, "Run file to write (HDF5)")->required();
-  cmd->add_option("--threads", opts->threads, "OpenMP threads (default: all cores)")
+  cmd->add_option("--threads", opts->threads, "OpenMP threads (default: all cores, at most one per 800 grains)")
       ->check(CLI::Range(1, 1024));
   cmd->add_flag("--resume", opts->resume, "Continue from RUN.h5.checkpoint (same scene and thread count)");
   cmd->add_flag("--quiet", opts->quiet, "Print nothing but errors and warnings");
