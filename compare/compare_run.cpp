@@ -24,20 +24,12 @@ double median_relative_error(const ProfileTable& p, const std::string& name, con
 CompareResult compare_run(const RunData& run, const Scene& scene, const std::vector<std::string>& models,
                           bool with_statics, int cells) {
   const ProfileTable& dem = run.profiles;
-  for (const char* key : {"y", "mu", "inertial_number", "inertial_number_err", "diffusivity", "diffusivity_err",
-                          "sigma_xy", "sigma_yy", "shear_rate", "dv", "caged"}) {
-    const std::string k = key;
-    const bool is_err = k.size() > 4 && k.substr(k.size() - 4) == "_err";
-    if (k == "y") {
-      if (dem.y.empty()) throw std::invalid_argument("missing dataset /profiles/y");
-    } else if (is_err) {
-      const std::string base = k.substr(0, k.size() - 4);
-      if (dem.columns.count(base) && dem.columns.at(base).err.size() != dem.y.size())
-        throw std::invalid_argument("missing dataset /profiles/" + k);
-    } else if (!dem.columns.count(k)) {
-      throw std::invalid_argument("missing dataset /profiles/" + k);
-    }
-  }
+  if (dem.y.empty()) throw std::invalid_argument("missing dataset /profiles/y");
+  for (const char* key : {"mu", "inertial_number", "diffusivity", "sigma_xy", "sigma_yy", "shear_rate", "dv", "caged"})
+    if (!dem.columns.count(key)) throw std::invalid_argument(std::string("missing dataset /profiles/") + key);
+  for (const char* key : {"inertial_number", "diffusivity"})  // the scores are weighted by these
+    if (dem.columns.at(key).err.size() != dem.y.size())
+      throw std::invalid_argument(std::string("missing dataset /profiles/") + key + "_err");
   CompareResult out;
   out.options.mu_s = scene.model.mu_s;
   out.options.walled = scene.geometry != Geometry::plane_shear;

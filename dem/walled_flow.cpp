@@ -177,11 +177,6 @@ void WalledFlow::start_drive() {
   driving_ = true;
 }
 
-void WalledFlow::drive_steps(std::int64_t steps) {
-  prepare();
-  start_drive();
-  for (std::int64_t k = 0; k < steps; ++k) step(false);
-}
 
 template <class A>
 void WalledFlow::state(A& a) {

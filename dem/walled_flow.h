@@ -45,8 +45,6 @@ class WalledFlow {
   /// the same thread count, then run() continues where the checkpoint was taken.
   void save(StateWriter& w) const;
   void load(StateReader& r);
-  /// Driven steps measuring nothing (benchmarks).
-  void drive_steps(std::int64_t steps);
 
   const FlowEngine& engine() const { return engine_; }
   std::size_t flowing_grains() const { return flowing_; }
