@@ -242,12 +242,16 @@ class Engine {
     }
     const double half = 0.5 * dt;
     double k = 0;
-    for (std::size_t i = lo; i < hi; ++i) {
+    auto half_kick = [&](std::size_t i) {
       g.vx[i] += half * g.fx[i] * g.inv_mass[i];
       g.vy[i] += half * g.fy[i] * g.inv_mass[i];
       g.omega[i] += half * g.torque[i] * g.inv_inertia[i];
+    };
+    for (std::size_t i = lo; i < hi_mobile; ++i) {
+      half_kick(i);
+      k += g.mass[i] * g.vy[i] * g.vy[i];
     }
-    for (std::size_t i = lo; i < hi_mobile; ++i) k += g.mass[i] * g.vy[i] * g.vy[i];
+    for (std::size_t i = std::max(lo, hi_mobile); i < hi; ++i) half_kick(i);  // walls: their velocity stays
     kinetic_[std::size_t(t)] = k;
   }
 
