@@ -132,3 +132,18 @@ TEST_CASE("the dynamic transient is recorded on request", "[continuum][predict]"
   for (std::size_t i = 0; i < m.y.size(); ++i)
     CHECK(m.transient.fluidity[3 * m.y.size() + i] == Approx(m.fluidity[i]).epsilon(1e-4).margin(1e-9));
 }
+
+TEST_CASE("the dynamic transient with a tiny t0 is reported in t_i", "[continuum][predict][extreme]") {
+  // t0 = 1e-12 t_i: the transient reaches steady state within ~1e3 t0 = 1e-9 t_i, and the times
+  // recorded are the physical ones asked for.
+  Scene scene = walled_scene(Geometry::poiseuille, 40, 0.036, 0);
+  scene.model.t0 = 1e-12;
+  PredictOptions opt;
+  opt.transient_times = {1e-12, 1e-9};
+  const auto m = predict_from_scene(Model::ngf_dynamic, scene, 200, opt);
+  REQUIRE(m.transient.t.size() == 2);
+  CHECK(m.transient.t[0] == Approx(1e-12));
+  CHECK(m.transient.t[1] == Approx(1e-9));
+  for (std::size_t i = 0; i < m.y.size(); ++i)
+    CHECK(m.transient.fluidity[m.y.size() + i] == Approx(m.fluidity[i]).epsilon(1e-4).margin(1e-9));
+}
