@@ -51,7 +51,9 @@ void MsdRecorder::process(std::int64_t step, const std::vector<double>& y_unwrap
       snapshot_strip_[o] = strip;
       continue;
     }
-    const int group = e.origin % groups_;
+    // origins are numbered in time order: contiguous groups come from separate stretches of the
+    // run, so their spread estimates the error (interleaved groups shared the same trajectories)
+    const int group = int(std::int64_t(e.origin) * groups_ / std::int64_t(lags_left_.size()));
     const auto& y0 = snapshot_y_[o];
     const auto& s0 = snapshot_strip_[o];
     double bulk = 0;

@@ -50,6 +50,27 @@ TEST_CASE("a random walk of known D is recovered", "[msd]") {
   CHECK_FALSE(fit.caged);
 }
 
+TEST_CASE("the diffusivity error bar matches the scatter between independent runs", "[msd]") {
+  // 12 independent random-walk runs: the reported error bar must estimate the spread of D between
+  // them (ratio within a factor 2 either way; the 12-sample spread itself is known to ~20%).
+  const double D = 0.02, dt = 0.01;
+  std::vector<double> values, errors;
+  for (int run = 0; run < 12; ++run) {
+    std::mt19937_64 rng(100 + run);
+    std::normal_distribution<double> normal(0, 1);
+    const auto fit = record_and_fit(100, 20000, dt, dt, [&](int, double& y) { y += std::sqrt(2 * D * dt) * normal(rng); });
+    values.push_back(fit.value);
+    errors.push_back(fit.err);
+  }
+  double mean = 0, var = 0, err = 0;
+  for (double v : values) mean += v / double(values.size());
+  for (double v : values) var += (v - mean) * (v - mean) / double(values.size() - 1);
+  for (double e : errors) err += e / double(errors.size());
+  INFO("scatter " << std::sqrt(var) << " mean error bar " << err);
+  CHECK(err / std::sqrt(var) > 0.5);
+  CHECK(err / std::sqrt(var) < 2.0);
+}
+
 TEST_CASE("ballistic then diffusive motion gives D and no caging", "[msd]") {
   // Ornstein-Uhlenbeck velocity, correlation time tau: MSD = 2 D (t - tau (1 - exp(-t/tau))).
   const double D = 0.01, tau = 0.5, dt = 0.005;
