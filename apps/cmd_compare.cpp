@@ -19,13 +19,11 @@ int compare_command(const CompareOptions& o) {
   if (geometry_key(scene.geometry) != run.geometry)
     throw InputError(o.run + ": geometry '" + run.geometry + "' differs from the scene's '" +
                      geometry_key(scene.geometry) + "'");
-  std::vector<std::string> models = o.models.empty() ? continuum::all_model_names() : o.models;
-  for (const auto& m : models) {
-    try {
-      continuum::model_from_name(m);
-    } catch (const std::invalid_argument& e) {
-      throw InputError(std::string("--models: ") + e.what());
-    }
+  std::vector<std::string> models;
+  try {
+    for (auto m : continuum::models_from_names(o.models)) models.push_back(continuum::model_name(m));
+  } catch (const std::invalid_argument& e) {
+    throw InputError(std::string("--models: ") + e.what());
   }
   compare::CompareResult result;
   try {

@@ -1,15 +1,11 @@
 // nlgran demo [-o DIR] [--threads N]: the main job on its default scene (scenes/quick/psg-H20.toml,
 // built into the program): run the DEM, predict with every model on the measured stress, compare,
 // and say where the report is.
-#include <sys/stat.h>
-
-#include <cerrno>
 #include <cstdio>
 
 #include "apps/commands.h"
 #include "apps/demo_scene.h"
 #include "core/atomic_file.h"
-#include "core/error.h"
 
 namespace nlgran::apps {
 
@@ -20,7 +16,7 @@ struct DemoOptions {
 };
 
 int demo_command(const DemoOptions& o) {
-  if (::mkdir(o.dir.c_str(), 0755) != 0 && errno != EEXIST) throw InputError(o.dir + ": cannot create the directory");
+  ensure_directory(o.dir);
   const std::string scene = o.dir + "/scene.toml";
   write_text_file(scene, "scene", kDemoSceneText);
   std::printf("nlgran demo: %s (plane shear with gravity, H = 20) -> %s/\n", kDemoSceneSource, o.dir.c_str());

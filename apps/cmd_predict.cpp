@@ -18,12 +18,10 @@ namespace nlgran::apps {
 int predict_command(const PredictCliOptions& o) {
   const Scene scene = read_scene(o.scene, SceneNeeds{false, true});
   std::vector<continuum::Model> models;
-  for (const auto& name : o.models.empty() ? continuum::all_model_names() : o.models) {
-    try {
-      models.push_back(continuum::model_from_name(name));
-    } catch (const std::invalid_argument& e) {
-      throw InputError(std::string("--models: ") + e.what());
-    }
+  try {
+    models = continuum::models_from_names(o.models);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(std::string("--models: ") + e.what());
   }
   const int cells = o.grid > 0 ? o.grid : scene.model.grid;
   continuum::PredictOptions popt;

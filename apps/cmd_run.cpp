@@ -18,6 +18,7 @@
 #include "core/error.h"
 #include "core/run_file.h"
 #include "core/scene.h"
+#include "core/units.h"
 #include "dem/plane_shear.h"
 #include "dem/walled_flow.h"
 
@@ -46,7 +47,7 @@ int run_command(const RunOptions& o) {
   // grains slower (18.3 s against 11.8 s) and PSG H = 30 (1232 grains) faster (3.9e7 against
   // 2.9e7 grain-steps/s).
   const double grains_expected = scene.box.packing_fraction * scene.box.length * scene.box.height /
-                                 (0.785398 * (1 + scene.grains.polydispersity * scene.grains.polydispersity / 3));
+                                 units::mean_disk_area(scene.grains.polydispersity);
   int threads = o.threads > 0 ? o.threads
                               : std::max(1, std::min(omp_get_max_threads(), int(grains_expected / 800)));
   const std::string checkpoint = checkpoint_path(o.output);

@@ -1,7 +1,5 @@
 #include "apps/report_writer.h"
 
-#include <sys/stat.h>
-
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -16,10 +14,6 @@
 namespace nlgran::apps {
 
 namespace {
-void make_dir(const std::string& d) {
-  if (::mkdir(d.c_str(), 0755) != 0 && errno != EEXIST) throw InputError(d + ": cannot create the directory");
-}
-
 std::string fmt(double v, const char* f = "%.4g") {
   if (!std::isfinite(v)) return "–";
   char b[64];
@@ -64,9 +58,9 @@ const char* kTerminal = "set terminal pngcairo size 900,650 noenhanced font 'San
 ReportOutput write_report(const std::string& dir, const compare::CompareResult& r, const RunFile& run,
                           const Scene& scene) {
   ReportOutput out;
-  make_dir(dir);
+  ensure_directory(dir);
   const std::string plots = dir + "/plots";
-  make_dir(plots);
+  ensure_directory(plots);
   const ProfileTable& p = run.data.profiles;
   const auto col = [&](const char* n) -> const ProfileColumn& { return p.columns.at(n); };
 

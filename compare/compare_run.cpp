@@ -15,9 +15,7 @@ double median_relative_error(const ProfileTable& p, const std::string& name, con
   const auto& c = p.columns.at(name);
   for (std::size_t k : scored_strips(p, o))
     if (c.value[k] > 0 && k < c.err.size()) r.push_back(c.err[k] / c.value[k]);
-  if (r.empty()) return NAN;
-  std::sort(r.begin(), r.end());
-  return r[r.size() / 2];
+  return median(r);
 }
 }  // namespace
 

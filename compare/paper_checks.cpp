@@ -8,12 +8,6 @@
 namespace nlgran::compare {
 
 namespace {
-double median(std::vector<double> v) {
-  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 double log_slope(const std::vector<double>& x, const std::vector<double>& y) {
   if (x.size() < 3) return std::numeric_limits<double>::quiet_NaN();
   double sx = 0, sy = 0, sxx = 0, sxy = 0;

@@ -36,6 +36,9 @@ struct ModelScore {
 /// The strips scored (indices into the run's profiles).
 std::vector<std::size_t> scored_strips(const ProfileTable& dem, const ScoreOptions& options);
 
+/// Median of the values (NaN for none).
+double median(std::vector<double> values);
+
 /// Linear interpolation of a model profile at y (constant beyond its ends).
 double model_at(const std::vector<double>& y, const std::vector<double>& value, double at);
 

@@ -28,6 +28,12 @@ std::string model_name(Model m) {
   return "?";
 }
 
+std::vector<Model> models_from_names(const std::vector<std::string>& names) {
+  std::vector<Model> out;
+  for (const auto& n : names.empty() ? all_model_names() : names) out.push_back(model_from_name(n));
+  return out;
+}
+
 const std::vector<std::string>& all_model_names() {
   static const std::vector<std::string> names = {"local", "ngf", "ngf-dynamic", "scaling"};
   return names;

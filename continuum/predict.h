@@ -23,6 +23,8 @@ enum class Model { local, ngf, ngf_dynamic, scaling };
 Model model_from_name(const std::string& name);
 std::string model_name(Model m);
 const std::vector<std::string>& all_model_names();
+/// Names to models; an empty list means all. Throws std::invalid_argument on an unknown name.
+std::vector<Model> models_from_names(const std::vector<std::string>& names);
 
 struct PredictOptions {
   std::vector<double> transient_times;  ///< ngf-dynamic: record g(t) at these t (t_i); empty = off

@@ -1,5 +1,7 @@
 #include "continuum/run_stress.h"
 
+#include "continuum/interpolate.h"
+
 #include <algorithm>
 #include <stdexcept>
 
@@ -16,14 +18,8 @@ RunStress stress_of_run(const ProfileTable& p, bool walled, int cells) {
   if (walled) bottom = std::max(bottom, 0.0);
   RunStress out{Grid::uniform(bottom, top, cells), {}, {}};
   out.stress = measured.on(out.grid);
-  if (p.columns.count("dv")) {
-    StressProfile dv;  // reuse the interpolation, carrying dv as a positive "shear stress"
-    dv.y = p.y;
-    dv.mu = p.columns.at("dv").value;
-    dv.pressure.assign(p.y.size(), 1.0);
-    dv.shear_sign.assign(p.y.size(), 1.0);
-    out.dv = dv.on(out.grid).mu;
-  }
+  if (p.columns.count("dv"))
+    for (double y : out.grid.y()) out.dv.push_back(interpolate_linear(p.y, p.columns.at("dv").value, y));
   return out;
 }
 

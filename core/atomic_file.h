@@ -1,7 +1,10 @@
 #pragma once
 // Outputs appear whole or not at all: write to a temporary name beside the target, then rename
 // (atomic on one file system). On any failure the temporary is removed and nothing appears.
+#include <sys/stat.h>
 #include <unistd.h>
+
+#include <cerrno>
 
 #include <cstdio>
 #include <fstream>
@@ -26,6 +29,11 @@ void write_atomically(const std::string& path, const std::string& what, Write&& 
     std::remove(tmp.c_str());
     throw InputError(path + ": cannot write the " + what + " (rename failed)");
   }
+}
+
+/// Create a directory if it is not there (its parent must exist).
+inline void ensure_directory(const std::string& path) {
+  if (::mkdir(path.c_str(), 0755) != 0 && errno != EEXIST) throw InputError(path + ": cannot create the directory");
 }
 
 /// A text file (JSON, Markdown, a gnuplot script) written atomically.

@@ -3,6 +3,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/h5_file.h"
+#include "core/run_file.h"
 
 namespace nlgran {
 
@@ -11,11 +12,7 @@ void write_prediction_file(const std::string& path, const Scene& scene, const st
                            const std::vector<ConvergenceRow>& convergence) {
   write_atomically(path, "prediction file", [&](const std::string& tmp) {
     h5::Handle f = h5::create_file(tmp);
-    f.attribute("format", std::string(kPredictionFormat));
-    f.attribute("geometry", geometry_key(scene.geometry));
-    f.attribute("scene", scene.source_text);
-    f.attribute("name", scene.name);
-    f.attribute("version", std::string(NLGRAN_VERSION));
+    write_file_header(f, kPredictionFormat, scene);
     f.attribute("stress_source", stress_source);
     f.attribute("run", run_path);
     h5::Handle all = f.group("models");

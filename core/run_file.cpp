@@ -6,14 +6,18 @@
 
 namespace nlgran {
 
+void write_file_header(h5::Handle& f, const std::string& format, const Scene& scene) {
+  f.attribute("format", format);
+  f.attribute("geometry", geometry_key(scene.geometry));
+  f.attribute("scene", scene.source_text);
+  f.attribute("name", scene.name);
+  f.attribute("version", std::string(NLGRAN_VERSION));
+}
+
 void write_run_file(const std::string& path, const Scene& scene, const RunData& data) {
   write_atomically(path, "run file", [&](const std::string& tmp) {
     h5::Handle f = h5::create_file(tmp);
-    f.attribute("format", std::string(kRunFormat));
-    f.attribute("geometry", geometry_key(scene.geometry));
-    f.attribute("scene", scene.source_text);
-    f.attribute("name", scene.name);
-    f.attribute("version", std::string(NLGRAN_VERSION));
+    write_file_header(f, kRunFormat, scene);
     {
       h5::Handle r = f.group("run");
       const RunStats& s = data.stats;

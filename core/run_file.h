@@ -19,6 +19,12 @@ inline constexpr const char* kRunFormat = "nlgran-run-1";
 
 void write_run_file(const std::string& path, const Scene& scene, const RunData& data);
 
+namespace h5 {
+class Handle;
+}
+/// The root attributes every nlgran HDF5 file carries: format, geometry, scene (TOML), name, version.
+void write_file_header(h5::Handle& root, const std::string& format, const Scene& scene);
+
 struct RunFile {
   std::string path;
   std::string geometry;

@@ -15,6 +15,10 @@ constexpr double pi = 3.14159265358979323846;
 
 /// Area of a disk of diameter `diameter`.
 inline double disk_area(double diameter) { return pi * diameter * diameter / 4.0; }
+/// Mean area of disks with diameters uniform in [(1-p)d, (1+p)d]: pi/4 (1 + p^2/3).
+inline double mean_disk_area(double polydispersity) {
+  return pi / 4.0 * (1 + polydispersity * polydispersity / 3.0);
+}
 /// Mass of a disk (2D density rho = 1: mass = area).
 inline double disk_mass(double diameter) { return disk_area(diameter); }
 /// Moment of inertia of a uniform disk about its centre.

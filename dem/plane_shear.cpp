@@ -93,7 +93,6 @@ void PlaneShear::prepare() {
     }
     const double mean = sum / double(per_window);
     calm_windows = std::fabs(mean - 1.0) < 0.02 ? calm_windows + 1 : 0;
-    compaction_time_ += double(per_window) * engine_.dt;
   }
   if (calm_windows < 10)
     warnings_.push_back("compaction did not settle within 400 t_i (pressure off by more than 2%)");
@@ -118,7 +117,7 @@ void PlaneShear::shear_steps(std::int64_t steps) {
 template <class A>
 void PlaneShear::state(A& a) {
   a.tag("plane_shear");
-  a.io(shear_rate_), a.io(compaction_time_), a.io(prepared_), a.io(shearing_), a.io(steps_done_), a.io(warnings_);
+  a.io(shear_rate_), a.io(prepared_), a.io(shearing_), a.io(steps_done_), a.io(warnings_);
   archive_rng(a, rng_);
   engine_.state(a);
   a.io(warm_done_), a.io(meas_done_), a.io(series_), a.io(height_sum_), a.io(height_samples_), a.io(elapsed_before_);

@@ -60,7 +60,6 @@ class PlaneShear {
   Engine<LeesEdwardsBox> engine_;
   std::mt19937_64 rng_;
   double shear_rate_;
-  double compaction_time_ = 0;
   bool prepared_ = false, shearing_ = false;
   std::int64_t steps_done_ = 0;
   std::vector<std::string> warnings_;

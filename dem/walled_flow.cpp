@@ -91,7 +91,6 @@ void WalledFlow::prepare() {
       sum += top_.fy / L;
     }
     calm = std::fabs(sum / double(per_window) - 1.0) < 0.02 ? calm + 1 : 0;
-    compaction_time_ += double(per_window) * engine_.dt;
   }
   if (calm < 10) warnings_.push_back("compaction did not settle within 400 t_i (wall stress off by more than 2%)");
   prepared_ = true;
@@ -182,7 +181,7 @@ template <class A>
 void WalledFlow::state(A& a) {
   a.tag("walled_flow");
   a.io(bottom_), a.io(top_), a.io(flowing_), a.io(wall_radius_max_), a.io(prepared_), a.io(driving_);
-  a.io(steps_done_), a.io(compaction_time_), a.io(warnings_);
+  a.io(steps_done_), a.io(warnings_);
   archive_rng(a, rng_);
   engine_.state(a);
   a.io(warm_done_), a.io(meas_done_), a.io(strips_), a.io(series_), a.io(separation_sum_), a.io(samples_);

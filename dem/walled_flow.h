@@ -80,7 +80,6 @@ class WalledFlow {
   double wall_radius_max_ = 1;
   bool prepared_ = false, driving_ = false;
   std::int64_t steps_done_ = 0;
-  double compaction_time_ = 0;
   std::vector<std::string> warnings_;
   // where the run is (checkpointed with the rest)
   std::int64_t warm_done_ = 0, meas_done_ = 0;

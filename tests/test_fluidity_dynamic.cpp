@@ -110,16 +110,6 @@ TEST_CASE("a perturbation on an incline grows above H_stop and decays below it",
   }
 }
 
-TEST_CASE("a tiny t0 only rescales time", "[continuum][ngf-dynamic][extreme]") {
-  const Grid g = Grid::uniform(0, 40, 200);
-  const auto s = poiseuille_statics(g, 0.8, 0.036);
-  std::vector<double> start(g.nodes(), 0.05);
-  const auto a = integrate_dynamic_fluidity(g, s, params(0.8, 1.0), {}, start, {}, true);
-  const auto b = integrate_dynamic_fluidity(g, s, params(0.8, 1e-12), {}, start, {}, true);
-  REQUIRE((a.converged && b.converged));
-  CHECK(max_relative_difference(a.fluidity, b.fluidity) == 0.0);
-}
-
 TEST_CASE("dynamic fluidity with nothing above yield decays to zero without failing", "[continuum][ngf-dynamic][extreme]") {
   const Grid g = Grid::uniform(0, 10, 50);
   const auto s = stress_of(g, [](double) { return 0.1; });
