@@ -1,18 +1,47 @@
 #pragma once
 // Outputs appear whole or not at all: write to a temporary name beside the target, then rename
 // (atomic on one file system). On any failure the temporary is removed and nothing appears.
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstring>
 
 #include <cstdio>
-#include <fstream>
 #include <string>
 
 #include "core/error.h"
 
 namespace nlgran {
+
+/// Write `size` bytes to `path` (created or truncated), checking every write, the flush to the
+/// disk (fsync) and the close; errors name `shown_as` and what the system said.
+inline void write_file_durably(const std::string& path, const char* data, std::size_t size,
+                               const std::string& shown_as, const std::string& what) {
+  auto failure = [&](const char* step) {
+    return InputError(shown_as + ": cannot write the " + what + " (" + step + ": " + std::strerror(errno) + ")");
+  };
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw failure("open");
+  std::size_t done = 0;
+  while (done < size) {
+    const ssize_t n = ::write(fd, data + done, size - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const InputError e = failure("write");
+      ::close(fd);
+      throw e;
+    }
+    done += std::size_t(n);
+  }
+  if (::fsync(fd) != 0) {
+    const InputError e = failure("fsync");
+    ::close(fd);
+    throw e;
+  }
+  if (::close(fd) != 0) throw failure("close");
+}
 
 /// Calls write(temporary_path), then renames the temporary to `path`. `what` names the output in
 /// the error ("run file", "prediction file", ...).
@@ -26,8 +55,9 @@ void write_atomically(const std::string& path, const std::string& what, Write&& 
     throw;
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const std::string why = std::strerror(errno);
     std::remove(tmp.c_str());
-    throw InputError(path + ": cannot write the " + what + " (rename failed)");
+    throw InputError(path + ": cannot write the " + what + " (rename: " + why + ")");
   }
 }
 
@@ -38,12 +68,8 @@ inline void ensure_directory(const std::string& path) {
 
 /// A text file (JSON, Markdown, a gnuplot script) written atomically.
 inline void write_text_file(const std::string& path, const std::string& what, const std::string& text) {
-  write_atomically(path, what, [&](const std::string& tmp) {
-    std::ofstream f(tmp);
-    f << text;
-    f.close();
-    if (!f) throw InputError(path + ": cannot write the " + what);
-  });
+  write_atomically(path, what,
+                   [&](const std::string& tmp) { write_file_durably(tmp, text.data(), text.size(), path, what); });
 }
 
 }  // namespace nlgran

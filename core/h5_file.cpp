@@ -1,6 +1,9 @@
 #include "core/h5_file.h"
 
+#include "core/atomic_file.h"
 #include "core/error.h"
+
+#include <algorithm>
 
 namespace nlgran::h5 {
 
@@ -29,7 +32,7 @@ using Set = Owned<H5Dclose>;
 Handle& Handle::operator=(Handle&& o) noexcept {
   if (this != &o) {
     this->~Handle();
-    id_ = o.id_, is_file_ = o.is_file_, file_ = std::move(o.file_);
+    id_ = o.id_, is_file_ = o.is_file_, file_ = std::move(o.file_), write_to_ = std::move(o.write_to_);
     o.id_ = -1;
   }
   return *this;
@@ -42,13 +45,48 @@ Handle::~Handle() {
   id_ = -1;
 }
 
+void Handle::close() {
+  if (id_ < 0) return;
+  const hid_t id = id_;
+  id_ = -1;
+  if (!is_file_) {
+    if (H5Gclose(id) < 0) fail("cannot close a group (disk full?)");
+    return;
+  }
+  if (write_to_.empty()) {
+    if (H5Fclose(id) < 0) fail("cannot close the file");
+    return;
+  }
+  std::vector<char> image;
+  if (H5Fflush(id, H5F_SCOPE_LOCAL) >= 0) {
+    const ssize_t size = H5Fget_file_image(id, nullptr, 0);
+    if (size > 0) {
+      image.resize(std::size_t(size));
+      if (H5Fget_file_image(id, image.data(), image.size()) != size) image.clear();
+    }
+  }
+  const herr_t closed = H5Fclose(id);
+  if (image.empty() || closed < 0) fail("cannot build the HDF5 file in memory");
+  write_file_durably(write_to_, image.data(), image.size(), file_, "HDF5 file");
+}
+
 void Handle::fail(const std::string& what) const { throw InputError(file_ + ": " + what); }
 
-Handle create_file(const std::string& path) {
+Handle create_file(const std::string& path, const std::string& shown_as) {
   silence();
-  hid_t f = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (f < 0) throw InputError(path + ": cannot create HDF5 file");
-  return Handle(f, true, path);
+  const std::string name = shown_as.empty() ? path : shown_as;
+  // built in memory (no backing store): close() writes the image with checked writes
+  Owned<H5Pclose> access{H5Pcreate(H5P_FILE_ACCESS)};
+  if (access.id < 0 || H5Pset_fapl_core(access.id, 1 << 20, 0) < 0)
+    throw InputError(name + ": cannot set up the HDF5 file access");
+  // the root's attributes in dense storage: no 64 KiB limit on one (a long scene text)
+  Owned<H5Pclose> creation{H5Pcreate(H5P_FILE_CREATE)};
+  if (creation.id < 0 || H5Pset_attr_creation_order(creation.id, H5P_CRT_ORDER_TRACKED) < 0 ||
+      H5Pset_attr_phase_change(creation.id, 0, 0) < 0)
+    throw InputError(name + ": cannot set up the HDF5 file creation");
+  hid_t f = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, creation.id, access.id);
+  if (f < 0) throw InputError(name + ": cannot create HDF5 file");
+  return Handle(f, true, name, path);
 }
 
 Handle open_file(const std::string& path) {
@@ -97,7 +135,22 @@ static void write_any(Handle& h, hid_t type, const std::string& name, const void
     dims[0] = size;
   }
   Space space{H5Screate_simple(rank, dims, nullptr)};
-  Set set{H5Dcreate2(h.id(), name.c_str(), type, space.id, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT)};
+  // chunked with the Fletcher32 checksum (chunks of at most 2^17 values); empty: contiguous
+  Owned<H5Pclose> create{H5Pcreate(H5P_DATASET_CREATE)};
+  if (create.id < 0) throw InputError(h.file() + ": cannot write dataset " + name);
+  if (size > 0) {
+    constexpr hsize_t kChunkValues = hsize_t(1) << 17;
+    hsize_t chunk[2];
+    if (rank == 1) {
+      chunk[0] = std::min<hsize_t>(dims[0], kChunkValues);
+    } else {
+      chunk[1] = std::max<hsize_t>(1, dims[1]);
+      chunk[0] = std::clamp<hsize_t>(kChunkValues / chunk[1], 1, std::max<hsize_t>(1, dims[0]));
+    }
+    if (H5Pset_chunk(create.id, rank, chunk) < 0 || H5Pset_fletcher32(create.id) < 0)
+      throw InputError(h.file() + ": cannot write dataset " + name);
+  }
+  Set set{H5Dcreate2(h.id(), name.c_str(), type, space.id, H5P_DEFAULT, create.id, H5P_DEFAULT)};
   if (set.id < 0 || H5Dwrite(set.id, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
     throw InputError(h.file() + ": cannot write dataset " + name);
 }
@@ -147,7 +200,16 @@ std::vector<double> Handle::read_doubles(const std::string& name, std::vector<st
   Type type{H5Dget_type(set.id)};
   if (H5Tget_class(type.id) != H5T_FLOAT && H5Tget_class(type.id) != H5T_INTEGER)
     fail("dataset " + name + " is not numeric");
-  const std::size_t n = rank == 0 ? 1 : rank == 1 ? dims[0] : dims[0] * dims[1];
+  // a damaged shape must not make us allocate more than the file could hold (even compressed)
+  hsize_t file_size = 0;
+  {
+    Owned<H5Fclose> file{H5Iget_file_id(set.id)};
+    if (file.id < 0 || H5Fget_filesize(file.id, &file_size) < 0) file_size = 0;
+  }
+  const double values = rank == 0 ? 1.0 : rank == 1 ? double(dims[0]) : double(dims[0]) * double(dims[1]);
+  if (values > 64.0 * double(file_size) + 1e6)
+    fail("dataset " + name + " claims more values than the file can hold (damaged file)");
+  const std::size_t n = std::size_t(values);
   std::vector<double> v(n);
   if (n > 0 && H5Dread(set.id, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
     fail("cannot read dataset " + name);

@@ -1,6 +1,12 @@
 #pragma once
 // A thin RAII layer over the HDF5 C API (serial build): files, groups, 1D/2D datasets and
 // scalar attributes. Errors become InputError naming the file and the object.
+// Written files use the HDF5 1.8 object format (attributes of any size: the scene text) and
+// store every non-empty dataset chunked with the Fletcher32 checksum, so a damaged file is
+// refused on reading instead of read as numbers. A written file is built in memory (HDF5's core
+// driver) and reaches the disk only in close(), through checked writes, fsync and close: HDF5
+// never meets a disk error itself (after a failed H5Fclose it crashed at exit). A file whose
+// close() was not called (an error on the way) never reaches the disk.
 #include <hdf5.h>
 
 #include <cstdint>
@@ -13,7 +19,8 @@ namespace nlgran::h5 {
 class Handle {
  public:
   Handle() = default;
-  Handle(hid_t id, bool is_file, std::string file) : id_(id), is_file_(is_file), file_(std::move(file)) {}
+  Handle(hid_t id, bool is_file, std::string file, std::string write_to = "")
+      : id_(id), is_file_(is_file), file_(std::move(file)), write_to_(std::move(write_to)) {}
   Handle(Handle&& o) noexcept { *this = std::move(o); }
   Handle& operator=(Handle&& o) noexcept;
   Handle(const Handle&) = delete;
@@ -22,6 +29,9 @@ class Handle {
 
   hid_t id() const { return id_; }
   const std::string& file() const { return file_; }
+
+  /// Close, checking that everything reached the file (flush and close): throws on failure.
+  void close();
 
   Handle group(const std::string& name);              ///< create (or open) a child group
   Handle open_group(const std::string& name) const;   ///< open an existing child group
@@ -46,9 +56,12 @@ class Handle {
   hid_t id_ = -1;
   bool is_file_ = false;
   std::string file_;
+  std::string write_to_;  ///< a file being written: built in memory, written here by close()
 };
 
-Handle create_file(const std::string& path);  ///< truncates
+/// Create (truncate) `path`; errors name `shown_as` (the target of an atomic write, not its
+/// temporary) when given.
+Handle create_file(const std::string& path, const std::string& shown_as = "");
 Handle open_file(const std::string& path);    ///< read-only
 
 }  // namespace nlgran::h5

@@ -11,10 +11,11 @@ void write_prediction_file(const std::string& path, const Scene& scene, const st
                            const std::string& run_path, const std::vector<ModelPrediction>& models,
                            const std::vector<ConvergenceRow>& convergence) {
   write_atomically(path, "prediction file", [&](const std::string& tmp) {
-    h5::Handle f = h5::create_file(tmp);
+    h5::Handle f = h5::create_file(tmp, path);
     write_file_header(f, kPredictionFormat, scene);
     f.attribute("stress_source", stress_source);
     f.attribute("run", run_path);
+    {
     h5::Handle all = f.group("models");
     for (const ModelPrediction& m : models) {
       h5::Handle g = all.group(m.model);
@@ -41,6 +42,7 @@ void write_prediction_file(const std::string& path, const Scene& scene, const st
         t.write("fluidity", m.transient.fluidity, m.transient.t.size());
       }
     }
+    }
     if (!convergence.empty()) {
       h5::Handle c = f.group("convergence");
       std::vector<double> grid, runtime, error, order;
@@ -58,6 +60,7 @@ void write_prediction_file(const std::string& path, const Scene& scene, const st
       c.write("error", error);
       c.write("order", order);
     }
+    f.close();
   });
 }
 
@@ -83,8 +86,13 @@ PredictionFile read_prediction_file(const std::string& path) {
         throw InputError(path + ": dataset /models/" + name + "/" + key + " has " + std::to_string(vec->size()) +
                          " values for " + std::to_string(m.y.size()) + " nodes");
     }
-    if (g.has("fluidity")) m.fluidity = g.read_doubles("fluidity");
-    if (g.has("diffusivity_dv")) m.diffusivity_dv = g.read_doubles("diffusivity_dv");
+    for (auto [key, vec] : {std::pair{"fluidity", &m.fluidity}, {"diffusivity_dv", &m.diffusivity_dv}}) {
+      if (!g.has(key)) continue;
+      *vec = g.read_doubles(key);
+      if (vec->size() != m.y.size())
+        throw InputError(path + ": dataset /models/" + name + "/" + key + " has " + std::to_string(vec->size()) +
+                         " values for " + std::to_string(m.y.size()) + " nodes");
+    }
     m.status = g.read_string_attribute("status");
     m.mode = g.read_string_attribute("mode");
     m.runtime_seconds = g.read_double_attribute("runtime_seconds");

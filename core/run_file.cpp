@@ -1,5 +1,8 @@
 #include "core/run_file.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/h5_file.h"
@@ -16,7 +19,7 @@ void write_file_header(h5::Handle& f, const std::string& format, const Scene& sc
 
 void write_run_file(const std::string& path, const Scene& scene, const RunData& data) {
   write_atomically(path, "run file", [&](const std::string& tmp) {
-    h5::Handle f = h5::create_file(tmp);
+    h5::Handle f = h5::create_file(tmp, path);
     write_file_header(f, kRunFormat, scene);
     {
       h5::Handle r = f.group("run");
@@ -76,12 +79,56 @@ void write_run_file(const std::string& path, const Scene& scene, const RunData& 
       e.write("grain", data.event_grain);
       e.write("y", data.event_y);
     }
+    f.close();
   });
 }
+
+namespace {
+bool ends_with(const std::string& s, const std::string& tail) {
+  return s.size() > tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+/// Reads a run file's datasets with their lengths checked against each other: every refusal
+/// names the file and the dataset.
+class RunReader {
+ public:
+  explicit RunReader(std::string path) : path_(std::move(path)) {}
+  [[noreturn]] void fail(const std::string& dataset, const std::string& what) const {
+    throw InputError(path_ + ": dataset " + dataset + " " + what);
+  }
+  std::vector<double> exactly(const h5::Handle& g, const std::string& group, const std::string& name,
+                              std::size_t n, const char* of) const {
+    const std::string full = "/" + group + "/" + name;
+    if (!g.has(name)) throw InputError(path_ + ": missing dataset " + full);
+    std::vector<double> v = g.read_doubles(name);
+    if (v.size() != n)
+      fail(full, "has " + std::to_string(v.size()) + " values for " + std::to_string(n) + " " + of);
+    return v;
+  }
+  std::vector<std::int64_t> counts(const h5::Handle& g, const std::string& group, const std::string& name,
+                                   std::size_t n, const char* of) const {
+    std::vector<std::int64_t> out;
+    for (double c : exactly(g, group, name, n, of)) {
+      if (!(c >= 0 && c < 9.2e18)) fail("/" + group + "/" + name, "holds a count that is not a non-negative integer");
+      out.push_back(std::int64_t(c));
+    }
+    return out;
+  }
+  /// Finite and strictly increasing (strip centres, lags, times).
+  void increasing(const std::vector<double>& v, const std::string& full) const {
+    for (std::size_t k = 0; k < v.size(); ++k)
+      if (!std::isfinite(v[k]) || (k > 0 && !(v[k] > v[k - 1]))) fail(full, "is not finite and increasing");
+  }
+
+ private:
+  std::string path_;
+};
+}  // namespace
 
 RunFile read_run_file(const std::string& path) {
   RunFile out;
   out.path = path;
+  const RunReader check(path);
   h5::Handle f = h5::open_file(path);
   if (!f.has_attribute("format") || f.read_string_attribute("format") != kRunFormat)
     throw InputError(path + ": not an nlgran run file (attribute format != \"" + kRunFormat + "\")");
@@ -90,54 +137,74 @@ RunFile read_run_file(const std::string& path) {
   RunData& d = out.data;
   {
     h5::Handle r = f.open_group("run");
-    d.stats.steps = std::int64_t(r.read_double_attribute("steps"));
-    d.stats.grains = std::int64_t(r.read_double_attribute("grains"));
-    d.stats.dt = r.read_double_attribute("dt");
-    d.stats.simulated_time = r.read_double_attribute("simulated_time");
-    d.stats.wall_seconds = r.read_double_attribute("wall_seconds");
-    d.stats.threads = int(r.read_double_attribute("threads"));
-    d.stats.particle_steps_per_second = r.read_double_attribute("particle_steps_per_second");
-    if (r.has_attribute("measured_time")) d.stats.measured_time = r.read_double_attribute("measured_time");
+    auto attribute = [&](const char* name, double lo) {
+      const double v = r.read_double_attribute(name);
+      if (!(v >= lo && v < 9.2e18)) throw InputError(path + ": attribute /run/" + std::string(name) + " is out of range");
+      return v;
+    };
+    d.stats.steps = std::int64_t(attribute("steps", 0));
+    d.stats.grains = std::int64_t(attribute("grains", 0));
+    d.stats.dt = attribute("dt", 0);
+    d.stats.simulated_time = attribute("simulated_time", 0);
+    d.stats.wall_seconds = attribute("wall_seconds", 0);
+    d.stats.threads = int(std::min(attribute("threads", 0), 1e6));
+    d.stats.particle_steps_per_second = attribute("particle_steps_per_second", 0);
+    if (r.has_attribute("measured_time")) d.stats.measured_time = attribute("measured_time", 0);
   }
   if (f.has("profiles")) {
     h5::Handle p = f.open_group("profiles");
+    if (!p.has("y")) throw InputError(path + ": missing dataset /profiles/y");
     d.profiles.y = p.read_doubles("y");
+    check.increasing(d.profiles.y, "/profiles/y");
+    const std::size_t n = d.profiles.y.size();
     for (const auto& name : p.children()) {
-      if (name == "y" || (name.size() > 4 && name.substr(name.size() - 4) == "_err")) continue;
-      if (name.size() > 6 && name.substr(name.size() - 6) == "_count") continue;
+      if (name == "y" || ends_with(name, "_err") || ends_with(name, "_count")) continue;
       ProfileColumn col;
-      col.value = p.read_doubles(name);
-      if (col.value.size() != d.profiles.y.size())
-        throw InputError(path + ": dataset /profiles/" + name + " has " + std::to_string(col.value.size()) +
-                         " values for " + std::to_string(d.profiles.y.size()) + " strips");
-      if (p.has(name + "_err")) col.err = p.read_doubles(name + "_err");
-      if (p.has(name + "_count"))
-        for (double c : p.read_doubles(name + "_count")) col.count.push_back(std::int64_t(c));
+      col.value = check.exactly(p, "profiles", name, n, "strips");
+      col.err = check.exactly(p, "profiles", name + "_err", n, "strips");
+      col.count = check.counts(p, "profiles", name + "_count", n, "strips");
       d.profiles.columns[name] = std::move(col);
     }
   }
   if (f.has("bulk")) {
     h5::Handle b = f.open_group("bulk");
     for (const auto& name : b.children()) {
-      if (name.size() > 4 && name.substr(name.size() - 4) == "_err") continue;
+      if (ends_with(name, "_err")) continue;
       ScalarWithError v;
-      v.value = b.read_scalar(name);
-      if (b.has(name + "_err")) v.err = b.read_scalar(name + "_err");
+      v.value = check.exactly(b, "bulk", name, 1, "(a scalar)")[0];
+      if (b.has(name + "_err")) v.err = check.exactly(b, "bulk", name + "_err", 1, "(a scalar)")[0];
       d.bulk[name] = v;
     }
   }
   if (f.has("msd")) {
     h5::Handle m = f.open_group("msd");
+    if (!m.has("t")) throw InputError(path + ": missing dataset /msd/t");
     d.msd.t = m.read_doubles("t");
+    check.increasing(d.msd.t, "/msd/t");
+    const std::size_t lags = d.msd.t.size();
     std::vector<std::size_t> dims;
+    if (!m.has("value")) throw InputError(path + ": missing dataset /msd/value");
     d.msd.value = m.read_doubles("value", &dims);
-    d.msd.strips = dims.size() == 2 ? int(dims[0]) : 1;
-    for (double c : m.read_doubles("count")) d.msd.count.push_back(std::int64_t(c));
-    if (m.has("bulk_value")) d.msd.bulk_value = m.read_doubles("bulk_value");
+    if (dims.size() != 2 || dims[1] != lags)
+      check.fail("/msd/value", "must be [strips x " + std::to_string(lags) + " lags] (as /msd/t)");
+    d.msd.strips = int(dims[0]);
+    if (!d.profiles.y.empty() && lags > 0 && dims[0] != d.profiles.y.size())
+      check.fail("/msd/value", "has " + std::to_string(dims[0]) + " strips for " +
+                                   std::to_string(d.profiles.y.size()) + " in /profiles/y");
+    d.msd.count = check.counts(m, "msd", "count", d.msd.value.size(), "MSD values");
+    if (m.has("bulk_value")) d.msd.bulk_value = check.exactly(m, "msd", "bulk_value", lags, "lags");
+    if (m.has("bulk_count")) d.msd.bulk_count = check.counts(m, "msd", "bulk_count", lags, "lags");
   }
   if (f.has("series")) {
     h5::Handle s = f.open_group("series");
-    for (const auto& name : s.children()) d.series[name] = s.read_doubles(name);
+    const auto names = s.children();
+    if (!names.empty()) {
+      if (!s.has("t")) throw InputError(path + ": missing dataset /series/t");
+      d.series["t"] = s.read_doubles("t");
+      const std::size_t n = d.series["t"].size();
+      for (const auto& name : names)
+        if (name != "t") d.series[name] = check.exactly(s, "series", name, n, "times in /series/t");
+    }
   }
   return out;
 }

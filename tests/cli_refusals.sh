@@ -45,6 +45,8 @@ for name, geometry in (("nostress", "plane_shear_gravity"), ("ps", "plane_shear"
             r.attrs[key] = 1.0
         f.create_dataset("profiles/y", data=[0.5, 1.5, 2.5])
         f.create_dataset("profiles/sigma_yy", data=[1.0, 1.0, 1.0])
+        f.create_dataset("profiles/sigma_yy_err", data=[0.01, 0.01, 0.01])
+        f.create_dataset("profiles/sigma_yy_count", data=[10, 10, 10])
 PY
 check predict_missing_dataset "missing dataset /profiles/sigma_xy" \
   predict "$data/psg_quick.toml" --from "$work/nostress.run" -o "$work/pred.h5"
