@@ -19,6 +19,7 @@ find_package(OpenMP REQUIRED)
 find_package(tomlplusplus 3 REQUIRED)
 find_package(CLI11 2 REQUIRED)
 find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode kinsol)
+find_package(ZLIB REQUIRED)                      # crc32 of checkpoints
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(NLGRAN_NATIVE)
@@ -50,7 +51,8 @@ add_library(nlgran_dem
   dem/flow_measurement.cpp
   dem/rough_wall.cpp
   dem/cage_tracker.cpp
-  dem/walled_flow.cpp)
+  dem/walled_flow.cpp
+  dem/feasibility.cpp)
 target_include_directories(nlgran_dem PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(nlgran_dem PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen)
 
@@ -95,7 +97,7 @@ add_executable(nlgran
   apps/checkpoint_file.cpp
   apps/progress_line.cpp)
 target_include_directories(nlgran PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
-target_link_libraries(nlgran PRIVATE nlgran_dem nlgran_compare nlgran_continuum nlgran_core CLI11::CLI11)
+target_link_libraries(nlgran PRIVATE nlgran_dem nlgran_compare nlgran_continuum nlgran_core CLI11::CLI11 ZLIB::ZLIB)
 
 if(NLGRAN_BUILD_TESTS)
   enable_testing()

@@ -2,23 +2,25 @@
 // Checkpoints (RUN.h5.checkpoint) every run.checkpoint_every wall-clock seconds and on
 // SIGINT/SIGTERM (then stops with exit code 130); --resume continues from the checkpoint.
 #include <omp.h>
+#include <sys/stat.h>
 
 #include <algorithm>
-#include <cstdio>
-#include <fstream>
-
 #include <atomic>
 #include <chrono>
 #include <csignal>
+#include <cstdio>
+#include <fstream>
 #include <optional>
 
 #include "apps/checkpoint_file.h"
 #include "apps/commands.h"
 #include "apps/progress_line.h"
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/run_file.h"
 #include "core/scene.h"
 #include "core/units.h"
+#include "dem/feasibility.h"
 #include "dem/plane_shear.h"
 #include "dem/walled_flow.h"
 
@@ -26,30 +28,32 @@ namespace nlgran::apps {
 
 namespace {
 std::atomic<bool> g_stop{false};
-extern "C" void on_stop_signal(int) { g_stop = true; }
+extern "C" void on_stop_signal(int) {
+  g_stop = true;
+}
 void install_stop_handlers() {
   std::signal(SIGINT, on_stop_signal);
   std::signal(SIGTERM, on_stop_signal);
 }
-bool stop_requested() { return g_stop.load(); }
+bool stop_requested() {
+  return g_stop.load();
+}
 }  // namespace
 
 int run_command(const RunOptions& o) {
   const Scene scene = read_scene(o.scene, SceneNeeds{true, false});
-  {  // fail now, not after the run, if the output cannot be written
-    const std::string probe = o.output + ".tmp-probe";
-    std::ofstream f(probe);
-    if (!f) throw InputError(o.output + ": cannot write the output file here");
-    f.close();
-    std::remove(probe.c_str());
-  }
+  // fail now, not after the run, if the outputs cannot be written
+  check_output_path(o.output, "run file", OutputKind::file, {o.scene});
+  check_output_path(checkpoint_path(o.output), "checkpoint", OutputKind::file, {o.scene});
+  dem::check_feasible(scene);
   // Default threads: all cores, but one per ~800 grains at most: 2 threads made the demo's 422
   // grains slower (18.3 s against 11.8 s) and PSG H = 30 (1232 grains) faster (3.9e7 against
   // 2.9e7 grain-steps/s).
   const double grains_expected = scene.box.packing_fraction * scene.box.length * scene.box.height /
                                  units::mean_disk_area(scene.grains.polydispersity);
-  int threads = o.threads > 0 ? o.threads
-                              : std::max(1, std::min(omp_get_max_threads(), int(grains_expected / 800)));
+  int threads = o.threads > 0
+                    ? o.threads
+                    : std::max(1, std::min(omp_get_max_threads(), int(grains_expected / 800)));
   const std::string checkpoint = checkpoint_path(o.output);
   std::optional<StateReader> resume;
   if (o.resume) {
@@ -57,7 +61,8 @@ int run_command(const RunOptions& o) {
     resume.emplace(read_checkpoint(checkpoint, scene, saved_threads));
     if (o.threads > 0 && o.threads != saved_threads)
       throw InputError(checkpoint + ": written with " + std::to_string(saved_threads) +
-                       " threads; resume with the same count (--threads " + std::to_string(saved_threads) +
+                       " threads; resume with the same count (--threads " +
+                       std::to_string(saved_threads) +
                        ") for a result identical to an unbroken run");
     threads = saved_threads;
   }
@@ -65,8 +70,9 @@ int run_command(const RunOptions& o) {
   auto last_checkpoint = std::chrono::steady_clock::now();
   dem::CheckpointHook hook;
   hook.due = [&] {
-    return stop_requested() || std::chrono::duration<double>(std::chrono::steady_clock::now() - last_checkpoint)
-                                       .count() >= scene.run.checkpoint_every;
+    return stop_requested() ||
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - last_checkpoint)
+                   .count() >= scene.run.checkpoint_every;
   };
   hook.write = [&](const StateWriter& state) {
     write_checkpoint(checkpoint, scene, threads, state);
@@ -75,32 +81,70 @@ int run_command(const RunOptions& o) {
   hook.stop = [] { return stop_requested(); };
   ProgressLine line(!o.quiet, o.progress);
   auto show = [&](const dem::RunProgress& p) { line(p); };
+  const std::string resume_hint = "nlgran run " + o.scene + " -o " + o.output +
+                                  " --resume --threads " + std::to_string(threads);
   RunData data;
+  auto simulate = [&](auto& sim) {
+    if (resume) {
+      try {
+        sim.load(*resume);
+      } catch (const InputError& e) {
+        throw InputError(checkpoint + ": " + e.what());
+      }
+    }
+    data = sim.run(show, hook);
+    line.finish();
+    try {
+      write_run_file(o.output, scene, data);
+    } catch (const InputError& e) {
+      // the simulation is done: keep it as a checkpoint that --resume turns into the run file
+      bool kept = false;
+      try {
+        StateWriter w;
+        sim.save(w);
+        write_checkpoint(checkpoint, scene, threads, w);
+        kept = true;
+      } catch (const InputError&) {
+      }
+      struct stat st {};
+      const bool old = !kept && ::stat(checkpoint.c_str(), &st) == 0;
+      throw InputError(std::string(e.what()) +
+                       (kept ? "; the finished simulation is in " + checkpoint +
+                                   ": free space and write it with: " + resume_hint
+                        : old ? "; the last checkpoint " + checkpoint +
+                                    " is kept: free space and continue with: " + resume_hint
+                              : "; no checkpoint could be written: the simulation is lost"));
+    }
+  };
   try {
     if (scene.geometry == Geometry::plane_shear) {
       dem::PlaneShear sim(scene, threads);
-      if (resume) sim.load(*resume);
-      data = sim.run(show, hook);
+      simulate(sim);
     } else {
       dem::WalledFlow sim(scene, threads);
-      if (resume) sim.load(*resume);
-      data = sim.run(show, hook);
+      simulate(sim);
     }
   } catch (const RunStopped& e) {
     line.finish();
-    std::fprintf(stderr, "nlgran: %s; checkpoint %s; continue with: nlgran run %s -o %s --resume\n", e.what(),
-                 checkpoint.c_str(), o.scene.c_str(), o.output.c_str());
+    struct stat st {};
+    if (::stat(checkpoint.c_str(), &st) == 0)
+      std::fprintf(stderr, "nlgran: %s; checkpoint %s; continue with: %s\n", e.what(),
+                   checkpoint.c_str(), resume_hint.c_str());
+    else
+      std::fprintf(stderr,
+                   "nlgran: %s, before the first checkpoint: nothing to resume (run it again)\n",
+                   e.what());
     return 130;
   }
-  line.finish();
-  write_run_file(o.output, scene, data);
   std::remove(checkpoint.c_str());  // the run file now holds everything
   for (const auto& w : data.warnings) std::fprintf(stderr, "nlgran: warning: %s\n", w.c_str());
   if (!o.quiet && scene.geometry != Geometry::plane_shear) {
-    std::printf("%s: %lld grains + %lld wall grains, %lld steps (dt = %.3g), %.1f s on %d thread%s, %.3g grain-steps/s\n",
-                o.output.c_str(), (long long)data.stats.grains, (long long)data.stats.wall_grains,
-                (long long)data.stats.steps, data.stats.dt, data.stats.wall_seconds, data.stats.threads,
-                data.stats.threads == 1 ? "" : "s", data.stats.particle_steps_per_second);
+    std::printf(
+        "%s: %lld grains + %lld wall grains, %lld steps (dt = %.3g), %.1f s on %d thread%s, %.3g "
+        "grain-steps/s\n",
+        o.output.c_str(), (long long)data.stats.grains, (long long)data.stats.wall_grains,
+        (long long)data.stats.steps, data.stats.dt, data.stats.wall_seconds, data.stats.threads,
+        data.stats.threads == 1 ? "" : "s", data.stats.particle_steps_per_second);
     const auto& p = data.profiles;
     const auto& I = p.columns.at("inertial_number");
     const auto& mu = p.columns.at("mu");
@@ -108,14 +152,15 @@ int run_command(const RunOptions& o) {
     const auto& caged = p.columns.at("caged");
     std::printf("  %6s %8s %10s %10s %10s %6s\n", "y", "mu", "I", "I_err", "D", "caged");
     for (std::size_t k = 0; k < p.y.size(); k += std::max<std::size_t>(1, p.y.size() / 10))
-      std::printf("  %6.2f %8.4f %10.3g %10.2g %10.3g %6.0f\n", p.y[k], mu.value[k], I.value[k], I.err[k],
-                  D.value[k], caged.value[k]);
+      std::printf("  %6.2f %8.4f %10.3g %10.2g %10.3g %6.0f\n", p.y[k], mu.value[k], I.value[k],
+                  I.err[k], D.value[k], caged.value[k]);
   } else if (!o.quiet) {
     const auto& b = data.bulk;
-    std::printf("%s: %lld grains, %lld steps (dt = %.3g), %.1f s on %d thread%s, %.3g grain-steps/s\n",
-                o.output.c_str(), (long long)data.stats.grains, (long long)data.stats.steps,
-                data.stats.dt, data.stats.wall_seconds, data.stats.threads,
-                data.stats.threads == 1 ? "" : "s", data.stats.particle_steps_per_second);
+    std::printf(
+        "%s: %lld grains, %lld steps (dt = %.3g), %.1f s on %d thread%s, %.3g grain-steps/s\n",
+        o.output.c_str(), (long long)data.stats.grains, (long long)data.stats.steps, data.stats.dt,
+        data.stats.wall_seconds, data.stats.threads, data.stats.threads == 1 ? "" : "s",
+        data.stats.particle_steps_per_second);
     std::printf("  I = %.5g +- %.2g   mu = %.4f +- %.4f   phi = %.4f   sigma_yy = %.4f +- %.4f\n",
                 b.at("inertial_number").value, b.at("inertial_number").err, b.at("mu").value,
                 b.at("mu").err, b.at("phi").value, b.at("sigma_yy").value, b.at("sigma_yy").err);
@@ -131,9 +176,11 @@ void add_run_command(CLI::App& app, Action& action) {
   CLI::App* cmd = app.add_subcommand("run", "Run a DEM simulation of a scene and write a run file");
   cmd->add_option("scene", opts->scene, "Scene file (TOML)")->required()->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", opts->output, "Run file to write (HDF5)")->required();
-  cmd->add_option("--threads", opts->threads, "OpenMP threads (default: all cores, at most one per 800 grains)")
-      ->check(CLI::Range(1, 1024));
-  cmd->add_flag("--resume", opts->resume, "Continue from RUN.h5.checkpoint (same scene and thread count)");
+  cmd->add_option("--threads", opts->threads,
+                  "OpenMP threads (default: all cores, at most one per 800 grains)")
+      ->check(CLI::Range(1, max_threads()));
+  cmd->add_flag("--resume", opts->resume,
+                "Continue from RUN.h5.checkpoint (same scene and thread count)");
   cmd->add_flag("--quiet", opts->quiet, "Print nothing but errors and warnings");
   cmd->add_flag("--progress", opts->progress, "Show progress even when stderr is not a terminal");
   cmd->callback([opts, &action] { action = [opts] { return run_command(*opts); }; });

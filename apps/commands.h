@@ -11,6 +11,9 @@ namespace nlgran::apps {
 
 using Action = std::function<int()>;
 
+/// The hardware threads: the most --threads accepts (more only busy-wait).
+int max_threads();
+
 struct RunOptions {
   std::string scene, output;
   int threads = 0;

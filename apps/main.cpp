@@ -1,4 +1,7 @@
 // nlgran: one program for demo / run / predict / compare / fit-local.
+#include <omp.h>
+
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 
@@ -6,6 +9,10 @@
 #include "apps/commands.h"
 #include "apps/openmp_wait_policy.h"
 #include "core/error.h"
+
+namespace nlgran::apps {
+int max_threads() { return std::max(1, omp_get_num_procs()); }
+}  // namespace nlgran::apps
 
 int main(int argc, char** argv) {
   nlgran::apps::ensure_active_openmp_wait(argv);

@@ -1,9 +1,9 @@
 #include "core/h5_file.h"
 
+#include <algorithm>
+
 #include "core/atomic_file.h"
 #include "core/error.h"
-
-#include <algorithm>
 
 namespace nlgran::h5 {
 
@@ -11,7 +11,9 @@ namespace {
 struct Silence {
   Silence() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
 };
-void silence() { static Silence s; }
+void silence() {
+  static Silence s;
+}
 
 /// Closes an HDF5 id with `Close` at scope exit.
 template <herr_t (*Close)(hid_t)>
@@ -32,7 +34,8 @@ using Set = Owned<H5Dclose>;
 Handle& Handle::operator=(Handle&& o) noexcept {
   if (this != &o) {
     this->~Handle();
-    id_ = o.id_, is_file_ = o.is_file_, file_ = std::move(o.file_), write_to_ = std::move(o.write_to_);
+    id_ = o.id_, is_file_ = o.is_file_, file_ = std::move(o.file_),
+    write_to_ = std::move(o.write_to_);
     o.id_ = -1;
   }
   return *this;
@@ -40,8 +43,10 @@ Handle& Handle::operator=(Handle&& o) noexcept {
 
 Handle::~Handle() {
   if (id_ < 0) return;
-  if (is_file_) H5Fclose(id_);
-  else H5Gclose(id_);
+  if (is_file_)
+    H5Fclose(id_);
+  else
+    H5Gclose(id_);
   id_ = -1;
 }
 
@@ -70,7 +75,9 @@ void Handle::close() {
   write_file_durably(write_to_, image.data(), image.size(), file_, "HDF5 file");
 }
 
-void Handle::fail(const std::string& what) const { throw InputError(file_ + ": " + what); }
+void Handle::fail(const std::string& what) const {
+  throw InputError(file_ + ": " + what);
+}
 
 Handle create_file(const std::string& path, const std::string& shown_as) {
   silence();
@@ -91,7 +98,8 @@ Handle create_file(const std::string& path, const std::string& shown_as) {
 
 Handle open_file(const std::string& path) {
   silence();
-  if (H5Fis_hdf5(path.c_str()) <= 0) throw InputError(path + ": not an HDF5 file (or cannot be read)");
+  if (H5Fis_hdf5(path.c_str()) <= 0)
+    throw InputError(path + ": not an HDF5 file (or cannot be read)");
   hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   if (f < 0) throw InputError(path + ": cannot open HDF5 file");
   return Handle(f, true, path);
@@ -163,7 +171,8 @@ void Handle::write(const std::string& name, const std::vector<std::int64_t>& v, 
 }
 void Handle::write_scalar(const std::string& name, double v) {
   Space space{H5Screate(H5S_SCALAR)};
-  Set set{H5Dcreate2(id_, name.c_str(), H5T_NATIVE_DOUBLE, space.id, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT)};
+  Set set{H5Dcreate2(id_, name.c_str(), H5T_NATIVE_DOUBLE, space.id, H5P_DEFAULT, H5P_DEFAULT,
+                     H5P_DEFAULT)};
   if (set.id < 0 || H5Dwrite(set.id, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, &v) < 0)
     fail("cannot write dataset " + name);
 }
@@ -188,13 +197,15 @@ void Handle::attribute(const std::string& name, std::int64_t v) {
   if (a.id < 0 || H5Awrite(a.id, H5T_NATIVE_INT64, &v) < 0) fail("cannot write attribute " + name);
 }
 
-std::vector<double> Handle::read_doubles(const std::string& name, std::vector<std::size_t>* dims_out) const {
+std::vector<double> Handle::read_doubles(const std::string& name,
+                                         std::vector<std::size_t>* dims_out) const {
   if (!has(name)) fail("missing dataset " + name);
   Set set{H5Dopen2(id_, name.c_str(), H5P_DEFAULT)};
   if (set.id < 0) fail("cannot open dataset " + name);
   Space space{H5Dget_space(set.id)};
   const int rank = H5Sget_simple_extent_ndims(space.id);
-  if (rank < 0 || rank > 2) fail("dataset " + name + " has rank " + std::to_string(rank) + " (expected 0, 1 or 2)");
+  if (rank < 0 || rank > 2)
+    fail("dataset " + name + " has rank " + std::to_string(rank) + " (expected 0, 1 or 2)");
   hsize_t dims[2] = {1, 1};
   if (rank > 0) H5Sget_simple_extent_dims(space.id, dims, nullptr);
   Type type{H5Dget_type(set.id)};
@@ -206,7 +217,9 @@ std::vector<double> Handle::read_doubles(const std::string& name, std::vector<st
     Owned<H5Fclose> file{H5Iget_file_id(set.id)};
     if (file.id < 0 || H5Fget_filesize(file.id, &file_size) < 0) file_size = 0;
   }
-  const double values = rank == 0 ? 1.0 : rank == 1 ? double(dims[0]) : double(dims[0]) * double(dims[1]);
+  const double values = rank == 0   ? 1.0
+                        : rank == 1 ? double(dims[0])
+                                    : double(dims[0]) * double(dims[1]);
   if (values > 64.0 * double(file_size) + 1e6)
     fail("dataset " + name + " claims more values than the file can hold (damaged file)");
   const std::size_t n = std::size_t(values);
@@ -226,7 +239,9 @@ double Handle::read_scalar(const std::string& name) const {
   return v[0];
 }
 
-bool Handle::has_attribute(const std::string& name) const { return H5Aexists(id_, name.c_str()) > 0; }
+bool Handle::has_attribute(const std::string& name) const {
+  return H5Aexists(id_, name.c_str()) > 0;
+}
 
 std::string Handle::read_string_attribute(const std::string& name) const {
   if (!has_attribute(name)) fail("missing attribute " + name);

@@ -7,8 +7,9 @@
 
 namespace nlgran {
 
-void write_prediction_file(const std::string& path, const Scene& scene, const std::string& stress_source,
-                           const std::string& run_path, const std::vector<ModelPrediction>& models,
+void write_prediction_file(const std::string& path, const Scene& scene,
+                           const std::string& stress_source, const std::string& run_path,
+                           const std::vector<ModelPrediction>& models,
                            const std::vector<ConvergenceRow>& convergence) {
   write_atomically(path, "prediction file", [&](const std::string& tmp) {
     h5::Handle f = h5::create_file(tmp, path);
@@ -16,32 +17,32 @@ void write_prediction_file(const std::string& path, const Scene& scene, const st
     f.attribute("stress_source", stress_source);
     f.attribute("run", run_path);
     {
-    h5::Handle all = f.group("models");
-    for (const ModelPrediction& m : models) {
-      h5::Handle g = all.group(m.model);
-      g.write("y", m.y);
-      g.write("mu", m.mu);
-      g.write("pressure", m.pressure);
-      g.write("shear_rate", m.shear_rate);
-      g.write("inertial_number", m.inertial_number);
-      g.write("vx", m.vx);
-      g.write("diffusivity", m.diffusivity);
-      if (!m.fluidity.empty()) g.write("fluidity", m.fluidity);
-      if (!m.diffusivity_dv.empty()) g.write("diffusivity_dv", m.diffusivity_dv);
-      g.attribute("mode", m.mode);
-      g.attribute("status", m.status);
-      g.attribute("converged", std::int64_t(m.converged ? 1 : 0));
-      g.attribute("runtime_seconds", m.runtime_seconds);
-      g.attribute("grid", std::int64_t(m.y.empty() ? 0 : m.y.size() - 1));
-      for (const auto& [k, v] : m.stats) g.attribute("stat_" + k, v);
-      for (const auto& [k, v] : m.parameters) g.attribute(k, v);
-      for (const auto& [k, v] : m.text_parameters) g.attribute(k, v);
-      if (!m.transient.t.empty()) {
-        h5::Handle t = g.group("transient");
-        t.write("t", m.transient.t);
-        t.write("fluidity", m.transient.fluidity, m.transient.t.size());
+      h5::Handle all = f.group("models");
+      for (const ModelPrediction& m : models) {
+        h5::Handle g = all.group(m.model);
+        g.write("y", m.y);
+        g.write("mu", m.mu);
+        g.write("pressure", m.pressure);
+        g.write("shear_rate", m.shear_rate);
+        g.write("inertial_number", m.inertial_number);
+        g.write("vx", m.vx);
+        g.write("diffusivity", m.diffusivity);
+        if (!m.fluidity.empty()) g.write("fluidity", m.fluidity);
+        if (!m.diffusivity_dv.empty()) g.write("diffusivity_dv", m.diffusivity_dv);
+        g.attribute("mode", m.mode);
+        g.attribute("status", m.status);
+        g.attribute("converged", std::int64_t(m.converged ? 1 : 0));
+        g.attribute("runtime_seconds", m.runtime_seconds);
+        g.attribute("grid", std::int64_t(m.y.empty() ? 0 : m.y.size() - 1));
+        for (const auto& [k, v] : m.stats) g.attribute("stat_" + k, v);
+        for (const auto& [k, v] : m.parameters) g.attribute(k, v);
+        for (const auto& [k, v] : m.text_parameters) g.attribute(k, v);
+        if (!m.transient.t.empty()) {
+          h5::Handle t = g.group("transient");
+          t.write("t", m.transient.t);
+          t.write("fluidity", m.transient.fluidity, m.transient.t.size());
+        }
       }
-    }
     }
     if (!convergence.empty()) {
       h5::Handle c = f.group("convergence");
@@ -68,7 +69,8 @@ PredictionFile read_prediction_file(const std::string& path) {
   PredictionFile out;
   h5::Handle f = h5::open_file(path);
   if (!f.has_attribute("format") || f.read_string_attribute("format") != kPredictionFormat)
-    throw InputError(path + ": not an nlgran prediction file (attribute format != " + kPredictionFormat + ")");
+    throw InputError(
+        path + ": not an nlgran prediction file (attribute format != " + kPredictionFormat + ")");
   out.geometry = f.read_string_attribute("geometry");
   out.stress_source = f.read_string_attribute("stress_source");
   if (!f.has("models")) throw InputError(path + ": missing group /models");
@@ -77,21 +79,28 @@ PredictionFile read_prediction_file(const std::string& path) {
     h5::Handle g = all.open_group(name);
     ModelPrediction m;
     m.model = name;
-    for (auto [key, vec] : {std::pair{"y", &m.y}, {"mu", &m.mu}, {"pressure", &m.pressure},
-                            {"shear_rate", &m.shear_rate}, {"inertial_number", &m.inertial_number},
-                            {"vx", &m.vx}, {"diffusivity", &m.diffusivity}}) {
+    for (auto [key, vec] : {std::pair{"y", &m.y},
+                            {"mu", &m.mu},
+                            {"pressure", &m.pressure},
+                            {"shear_rate", &m.shear_rate},
+                            {"inertial_number", &m.inertial_number},
+                            {"vx", &m.vx},
+                            {"diffusivity", &m.diffusivity}}) {
       if (!g.has(key)) throw InputError(path + ": missing dataset /models/" + name + "/" + key);
       *vec = g.read_doubles(key);
       if (vec->size() != m.y.size())
-        throw InputError(path + ": dataset /models/" + name + "/" + key + " has " + std::to_string(vec->size()) +
-                         " values for " + std::to_string(m.y.size()) + " nodes");
+        throw InputError(path + ": dataset /models/" + name + "/" + key + " has " +
+                         std::to_string(vec->size()) + " values for " + std::to_string(m.y.size()) +
+                         " nodes");
     }
-    for (auto [key, vec] : {std::pair{"fluidity", &m.fluidity}, {"diffusivity_dv", &m.diffusivity_dv}}) {
+    for (auto [key, vec] :
+         {std::pair{"fluidity", &m.fluidity}, {"diffusivity_dv", &m.diffusivity_dv}}) {
       if (!g.has(key)) continue;
       *vec = g.read_doubles(key);
       if (vec->size() != m.y.size())
-        throw InputError(path + ": dataset /models/" + name + "/" + key + " has " + std::to_string(vec->size()) +
-                         " values for " + std::to_string(m.y.size()) + " nodes");
+        throw InputError(path + ": dataset /models/" + name + "/" + key + " has " +
+                         std::to_string(vec->size()) + " values for " + std::to_string(m.y.size()) +
+                         " nodes");
     }
     m.status = g.read_string_attribute("status");
     m.mode = g.read_string_attribute("mode");

@@ -96,8 +96,8 @@ class RunReader {
   [[noreturn]] void fail(const std::string& dataset, const std::string& what) const {
     throw InputError(path_ + ": dataset " + dataset + " " + what);
   }
-  std::vector<double> exactly(const h5::Handle& g, const std::string& group, const std::string& name,
-                              std::size_t n, const char* of) const {
+  std::vector<double> exactly(const h5::Handle& g, const std::string& group,
+                              const std::string& name, std::size_t n, const char* of) const {
     const std::string full = "/" + group + "/" + name;
     if (!g.has(name)) throw InputError(path_ + ": missing dataset " + full);
     std::vector<double> v = g.read_doubles(name);
@@ -105,11 +105,12 @@ class RunReader {
       fail(full, "has " + std::to_string(v.size()) + " values for " + std::to_string(n) + " " + of);
     return v;
   }
-  std::vector<std::int64_t> counts(const h5::Handle& g, const std::string& group, const std::string& name,
-                                   std::size_t n, const char* of) const {
+  std::vector<std::int64_t> counts(const h5::Handle& g, const std::string& group,
+                                   const std::string& name, std::size_t n, const char* of) const {
     std::vector<std::int64_t> out;
     for (double c : exactly(g, group, name, n, of)) {
-      if (!(c >= 0 && c < 9.2e18)) fail("/" + group + "/" + name, "holds a count that is not a non-negative integer");
+      if (!(c >= 0 && c < 9.2e18))
+        fail("/" + group + "/" + name, "holds a count that is not a non-negative integer");
       out.push_back(std::int64_t(c));
     }
     return out;
@@ -117,7 +118,8 @@ class RunReader {
   /// Finite and strictly increasing (strip centres, lags, times).
   void increasing(const std::vector<double>& v, const std::string& full) const {
     for (std::size_t k = 0; k < v.size(); ++k)
-      if (!std::isfinite(v[k]) || (k > 0 && !(v[k] > v[k - 1]))) fail(full, "is not finite and increasing");
+      if (!std::isfinite(v[k]) || (k > 0 && !(v[k] > v[k - 1])))
+        fail(full, "is not finite and increasing");
   }
 
  private:
@@ -131,7 +133,8 @@ RunFile read_run_file(const std::string& path) {
   const RunReader check(path);
   h5::Handle f = h5::open_file(path);
   if (!f.has_attribute("format") || f.read_string_attribute("format") != kRunFormat)
-    throw InputError(path + ": not an nlgran run file (attribute format != \"" + kRunFormat + "\")");
+    throw InputError(path + ": not an nlgran run file (attribute format != \"" + kRunFormat +
+                     "\")");
   out.geometry = f.read_string_attribute("geometry");
   out.scene_text = f.read_string_attribute("scene");
   RunData& d = out.data;
@@ -139,7 +142,8 @@ RunFile read_run_file(const std::string& path) {
     h5::Handle r = f.open_group("run");
     auto attribute = [&](const char* name, double lo) {
       const double v = r.read_double_attribute(name);
-      if (!(v >= lo && v < 9.2e18)) throw InputError(path + ": attribute /run/" + std::string(name) + " is out of range");
+      if (!(v >= lo && v < 9.2e18))
+        throw InputError(path + ": attribute /run/" + std::string(name) + " is out of range");
       return v;
     };
     d.stats.steps = std::int64_t(attribute("steps", 0));

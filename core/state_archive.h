@@ -15,6 +15,12 @@
 
 namespace nlgran {
 
+/// A loaded state that breaks an invariant (an index out of range, sizes that disagree): the
+/// checkpoint is refused before anything uses it.
+inline void require_state(bool ok, const std::string& what) {
+  if (!ok) throw InputError("checkpoint is inconsistent: " + what);
+}
+
 class StateWriter {
  public:
   template <class T>
@@ -67,11 +73,12 @@ class StateReader {
     std::uint64_t n = 0;
     get(n);
     if constexpr (std::is_trivially_copyable_v<T>) {
-      need(n * sizeof(T));
+      if (n > (buf_.size() - pos_) / sizeof(T)) throw InputError(origin_ + ": checkpoint is truncated or damaged");
       v.resize(n);
       if (n) std::memcpy(v.data(), buf_.data() + pos_, n * sizeof(T));
       pos_ += n * sizeof(T);
     } else {
+      need_elements(n);  // each element takes at least 8 bytes: a count cannot make us allocate more
       v.resize(n);
       for (auto& x : v) get(x);
     }
@@ -87,6 +94,7 @@ class StateReader {
   void get(std::map<std::string, V>& m) {
     std::uint64_t n = 0;
     get(n);
+    need_elements(n);
     m.clear();
     for (std::uint64_t i = 0; i < n; ++i) {
       std::string k;
@@ -105,7 +113,10 @@ class StateReader {
 
  private:
   void need(std::uint64_t n) const {
-    if (n > buf_.size() - pos_) throw InputError(origin_ + ": checkpoint is truncated");
+    if (n > buf_.size() - pos_) throw InputError(origin_ + ": checkpoint is truncated or damaged");
+  }
+  void need_elements(std::uint64_t n) const {
+    if (n > (buf_.size() - pos_) / 8) throw InputError(origin_ + ": checkpoint is truncated or damaged");
   }
   std::string buf_, origin_;
   std::size_t pos_ = 0;

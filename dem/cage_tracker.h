@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/run_data.h"
+#include "core/state_archive.h"
 #include "dem/grains.h"
 #include "dem/strip_profiles.h"
 
@@ -30,6 +31,14 @@ class CageTracker {
   const std::vector<CageEvent>& events() const { return events_; }
   /// nu per strip with error and the grain-samples behind it.
   ProfileColumn rate() const;
+
+  /// After loading a checkpoint (when cage events are on): per-grain and per-strip arrays.
+  void check_state(int strips, std::size_t grains) const {
+    require_state(strips_ == strips, "the cage tracker's strip count differs from the scene's");
+    for (auto* v : {&x_, &cx_, &cy_, &n_}) require_state(v->size() == grains, "cage arrays do not match the grains");
+    require_state(escapes_.size() == std::size_t(strips) && grain_samples_.size() == std::size_t(strips),
+                  "cage rates do not match the strips");
+  }
 
   template <class A>
   void state(A& a) {

@@ -110,6 +110,20 @@ class Engine {
     a.io(max_displacement2_), a.io(time_since_build_), a.io(height_at_build_), a.io(a_max_);
   }
 
+  /// After loading a checkpoint: grains, list and buffers consistent; the thread count's row split.
+  void check_state() const {
+    grains.check_state();
+    const std::size_t n = grains.size();
+    list.check_state(n);
+    require_state(mobile_count == SIZE_MAX || mobile_count <= n, "the mobile grain count exceeds the grains");
+    for (auto* v : {&vx_end_, &vy_end_, &displacement_x_, &displacement_y_})
+      require_state(v->empty() || v->size() == n, "engine buffers do not match the grains");
+    require_state(row_bounds_.size() == std::size_t(threads_) + 1, "the row split does not match the thread count");
+    for (std::size_t t = 0; t < row_bounds_.size(); ++t)
+      require_state(row_bounds_[t] <= n && (t == 0 || row_bounds_[t - 1] <= row_bounds_[t]), "the row split is out of range");
+    require_state(dt > 0 && std::isfinite(dt) && skin > 0 && std::isfinite(skin), "dt or skin out of range");
+  }
+
   /// Number of mobile grains (the others are wall grains at the end of the arrays).
   std::size_t mobile() const { return std::min(mobile_count, grains.size()); }
 

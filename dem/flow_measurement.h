@@ -58,6 +58,24 @@ class FlowMeasurement {
   void finish(RunData& data, const StripGrid& mean_grid, std::optional<double> velocity_jump, bool bulk,
               const std::vector<double>& max_displacement, std::vector<std::string>& warnings) const;
 
+  /// After loading a checkpoint: the plan of the scene (strips, steps) and every part in range
+  /// for `grains` measured grains.
+  void check_state(const MeasurementPlan& scene_plan, std::size_t grains) const {
+    require_state(plan_.strips == scene_plan.strips && plan_.steps == scene_plan.steps &&
+                      plan_.blocks == scene_plan.blocks && plan_.msd_origins == scene_plan.msd_origins,
+                  "the measurement plan differs from the scene's");
+    require_state(sample_every_ >= 1, "the sampling interval is out of range");
+    profiles_.check_state(plan_.strips, plan_.blocks);
+    msd_.check_state(plan_.strips, grains);
+    if (cage_events_) cages_.check_state(plan_.strips, grains);
+    if (trajectory_every_ > 0) {
+      require_state(trajectory_grains_ == std::int64_t(grains), "trajectory frames do not match the grains");
+      require_state(trajectory_x_.size() == trajectory_t_.size() * grains &&
+                        trajectory_y_.size() == trajectory_x_.size(),
+                    "trajectory frames do not match their times");
+    }
+  }
+
   template <class A>
   void state(A& a) {
     a.tag("flow_measurement");

@@ -3,8 +3,11 @@
 // Units (core/units.h): d = rho = P_w = 1. Positions in d, velocities in sqrt(P_w/rho),
 // angular velocity in 1/t_i, forces in P_w d, torques in P_w d^2.
 #include <cstddef>
+#include <cmath>
 #include <cstdint>
 #include <vector>
+
+#include "core/state_archive.h"
 
 #include "core/units.h"
 
@@ -44,6 +47,24 @@ struct Grains {
     for (auto* v : {&x, &y, &vx, &vy, &omega, &fx, &fy, &torque, &radius, &mass, &inv_mass, &inv_inertia}) a.io(*v);
     a.io(image_y);
     a.io(id);
+  }
+
+  /// After loading a checkpoint: every array of one length, ids a permutation, radii and masses
+  /// positive.
+  void check_state() const {
+    const std::size_t n = x.size();
+    for (auto* v : {&y, &vx, &vy, &omega, &fx, &fy, &torque, &radius, &mass, &inv_mass, &inv_inertia})
+      require_state(v->size() == n, "grain arrays of different lengths");
+    require_state(image_y.size() == n && id.size() == n, "grain arrays of different lengths");
+    std::vector<char> seen(n, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      require_state(std::size_t(id[i]) < n && !seen[std::size_t(id[i])], "grain ids are not a permutation");
+      seen[std::size_t(id[i])] = 1;
+      require_state(radius[i] > 0 && radius[i] < 10 && mass[i] > 0 && std::isfinite(mass[i]),
+                    "a grain radius or mass out of range");
+      require_state(std::isfinite(x[i]) && std::isfinite(y[i]) && std::isfinite(vx[i]) && std::isfinite(vy[i]),
+                    "a grain position or velocity is not finite");
+    }
   }
 
   /// Reorder all arrays so that new index k holds old grain order[k].

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/run_data.h"
+#include "core/state_archive.h"
 
 namespace nlgran::dem {
 
@@ -48,6 +49,28 @@ class MsdRecorder {
   MsdTable table() const;
   /// MSD of one group for one strip (strip = -1: bulk), [lag]; NaN where empty.
   std::vector<double> group_curve(int group, int strip) const;
+
+  /// After loading a checkpoint: strips as the scene's, every event, snapshot and sum in range
+  /// for `grains` grains.
+  void check_state(int strips, std::size_t grains) const {
+    require_state(strips_ == strips && groups_ >= 1 && groups_ <= 1000, "the MSD strip or group count is out of range");
+    const std::size_t origins = lags_left_.size();
+    require_state(snapshot_y_.size() == origins && snapshot_strip_.size() == origins, "MSD origins disagree");
+    require_state(lag_steps_.size() == lag_time_.size() && cursor_ <= events_.size(), "MSD lags or cursor out of range");
+    for (const Event& e : events_)
+      require_state(e.origin >= 0 && std::size_t(e.origin) < origins && e.lag >= -1 &&
+                        e.lag < int(lag_time_.size()),
+                    "an MSD event out of range");
+    for (std::size_t o = 0; o < origins; ++o) {
+      require_state(lags_left_[o] >= 0 && lags_left_[o] <= int(lag_time_.size()), "MSD lags left out of range");
+      require_state(snapshot_y_[o].size() == snapshot_strip_[o].size() &&
+                        (snapshot_y_[o].empty() || snapshot_y_[o].size() == grains),
+                    "an MSD snapshot does not match the grains");
+      for (int s : snapshot_strip_[o]) require_state(s >= -1 && s < strips_, "an MSD strip index out of range");
+    }
+    const std::size_t cells = std::size_t(groups_) * std::size_t(strips_ + 1) * lag_time_.size();
+    require_state(sum_.size() == cells && count_.size() == cells, "MSD sums do not match strips and lags");
+  }
 
   template <class A>
   void state(A& a) {

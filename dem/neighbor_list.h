@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/state_archive.h"
+
 namespace nlgran::dem {
 
 /// What the neighbour search needs to know about the box: periodic in x always; in y either
@@ -59,6 +61,20 @@ class NeighborList {
     a.io(tangential_displacement);
     a.io(touching);
     a.io(cell_order_);
+  }
+
+  /// After loading a checkpoint: rows, partners and histories consistent with n grains.
+  void check_state(std::size_t n) const {
+    require_state(row_start.size() == n + 1 && row_start[0] == 0, "neighbour list rows do not match the grains");
+    for (std::size_t i = 0; i < n; ++i) require_state(row_start[i] <= row_start[i + 1], "neighbour list rows are not ordered");
+    require_state(row_start[n] == partner.size(), "neighbour list rows do not match its pairs");
+    require_state(tangential_displacement.size() == partner.size() && touching.size() == partner.size(),
+                  "contact histories do not match the pairs");
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::uint32_t k = row_start[i]; k < row_start[i + 1]; ++k)
+        require_state(partner[k] < n && partner[k] > i, "a neighbour index out of range");
+    require_state(cell_order_.empty() || cell_order_.size() == n, "the cell order does not match the grains");
+    for (auto c : cell_order_) require_state(c < n, "a cell-order index out of range");
   }
 
   /// The row ranges [bounds[t], bounds[t+1]) that split the pairs evenly over `parts` threads.

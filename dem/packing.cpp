@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
+
+#include "core/error.h"
 
 namespace nlgran::dem {
 
@@ -29,6 +32,7 @@ void generate_loose_packing(const PackingRequest& req, std::mt19937_64& rng, Gra
   NeighborList list;
   double growth = 0.5;
   for (int sweep = 0; sweep < 20000; ++sweep) {
+    if (req.stop && req.stop()) throw RunStopped("stopped while packing the grains");
     for (std::size_t i = 0; i < n; ++i) scaled[i] = growth * grains.radius[i];
     if (sweep % 4 == 0) {
       // positions relative to y_min for the neighbour search
@@ -68,8 +72,11 @@ void generate_loose_packing(const PackingRequest& req, std::mt19937_64& rng, Gra
     if (growth >= 1.0 && worst <= 0) return;
     if (worst < 1e-3) growth = std::min(1.0, growth + 0.02);
   }
-  throw std::runtime_error("could not generate a packing without overlaps at packing fraction " +
-                           std::to_string(req.packing_fraction));
+  std::ostringstream o;
+  o << "no loose packing without overlaps at box.packing_fraction = " << req.packing_fraction << " in a box of "
+    << req.length << " x " << req.height << " d (box.length x box.height): lower box.packing_fraction (0.8 packs "
+    << "in boxes of 12 d and more) or enlarge the box";
+  throw InputError(o.str());
 }
 
 }  // namespace nlgran::dem

@@ -3,6 +3,7 @@
 // area reaches `packing_fraction` L H, positions random, then overlaps removed by growing the
 // grains from half size while pushing overlapping pairs apart (a few hundred sweeps at 0.80).
 #include <cstdint>
+#include <functional>
 #include <random>
 
 #include "dem/grains.h"
@@ -16,10 +17,11 @@ struct PackingRequest {
   bool periodic_y = true;          ///< false: grains kept inside [y_min + a, y_min + H - a]
   double packing_fraction = 0.8;
   double polydispersity = 0.2;
+  std::function<bool()> stop;  ///< asked every sweep: true throws RunStopped
 };
 
-/// Fill `grains` (resized) with a loose packing; velocities zero. Throws std::runtime_error if
-/// the overlaps cannot be removed (packing fraction too close to jamming).
+/// Fill `grains` (resized) with a loose packing; velocities zero. Throws InputError (naming the
+/// scene keys) if the overlaps cannot be removed (packing fraction too close to jamming).
 void generate_loose_packing(const PackingRequest& request, std::mt19937_64& rng, Grains& grains);
 
 }  // namespace nlgran::dem

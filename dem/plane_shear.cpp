@@ -7,8 +7,8 @@
 
 #include "core/error.h"
 #include "dem/flow_measurement.h"
-#include "dem/run_phase.h"
 #include "dem/packing.h"
+#include "dem/run_phase.h"
 
 namespace nlgran::dem {
 
@@ -20,7 +20,7 @@ constexpr double kCompactionPressureTime = 0.2;  // tau_p in the compaction, t_i
 // I = 0.2), so with 1/(E tau_p) alone the height relaxed in ~3 t_i at I = 0.01 but ~40 t_i at
 // I = 0.2, and sigma_yy wandered by several % over 100 t_i there.
 constexpr double kStrainPressureGain = 0.1;
-constexpr double kMaxOverlap = 0.1;              // d
+constexpr double kMaxOverlap = 0.1;  // d
 constexpr int kBlocks = 10;
 }  // namespace
 
@@ -39,7 +39,8 @@ double PlaneShear::normal_stress() const {
 }
 
 double PlaneShear::pressure_scale(double tau) const {
-  const double gain = 1.0 / (scene_.grains.stiffness * tau) + (shearing_ ? kStrainPressureGain * shear_rate_ : 0.0);
+  const double gain =
+      1.0 / (scene_.grains.stiffness * tau) + (shearing_ ? kStrainPressureGain * shear_rate_ : 0.0);
   const double strain_rate = (normal_stress() - 1.0) * gain;
   const double d = std::clamp(strain_rate * engine_.dt, -1e-4, 1e-4);
   return 1.0 + d;
@@ -51,8 +52,10 @@ void PlaneShear::pressure_controlled_step(bool record) {
   auto& box = engine_.box;
   box.height *= s;
   box.shear_velocity = shearing_ ? shear_rate_ * box.height : 0.0;
-  if (record) engine_.step<true>(s);
-  else engine_.step<false>(s);
+  if (record)
+    engine_.step<true>(s);
+  else
+    engine_.step<false>(s);
   ++steps_done_;
   if (!std::isfinite(engine_.kinetic_yy) || !std::isfinite(box.height)) {
     std::ostringstream o;
@@ -67,7 +70,7 @@ void PlaneShear::pressure_controlled_step(bool record) {
   }
 }
 
-void PlaneShear::prepare() {
+void PlaneShear::prepare(const std::function<bool()>& stop) {
   if (prepared_) return;
   PackingRequest req;
   req.length = scene_.box.length;
@@ -75,7 +78,12 @@ void PlaneShear::prepare() {
   req.periodic_y = true;
   req.packing_fraction = scene_.box.packing_fraction;
   req.polydispersity = scene_.grains.polydispersity;
-  generate_loose_packing(req, rng_, engine_.grains);
+  req.stop = stop;
+  try {
+    generate_loose_packing(req, rng_, engine_.grains);
+  } catch (const InputError& e) {
+    throw InputError(scene_.source_path + ": " + e.what());
+  }
   engine_.box = LeesEdwardsBox{scene_.box.length, scene_.box.height, 0.0, 0.0};
   try {
     engine_.initialise();
@@ -90,6 +98,7 @@ void PlaneShear::prepare() {
     for (std::int64_t k = 0; k < per_window; ++k) {
       pressure_controlled_step(false);
       sum += normal_stress();
+      if ((k & 255) == 0 && stop && stop()) throw RunStopped("stopped during the compaction");
     }
     const double mean = sum / double(per_window);
     calm_windows = std::fabs(mean - 1.0) < 0.02 ? calm_windows + 1 : 0;
@@ -120,24 +129,27 @@ void PlaneShear::state(A& a) {
   a.io(shear_rate_), a.io(prepared_), a.io(shearing_), a.io(steps_done_), a.io(warnings_);
   archive_rng(a, rng_);
   engine_.state(a);
-  a.io(warm_done_), a.io(meas_done_), a.io(series_), a.io(height_sum_), a.io(height_samples_), a.io(elapsed_before_);
+  a.io(warm_done_), a.io(meas_done_), a.io(series_), a.io(height_sum_), a.io(height_samples_),
+      a.io(elapsed_before_);
   archive_measurement(a, measurement_);
   a.tag("plane_shear_end");
 }
 
 RunData PlaneShear::run(const ProgressCallback& progress, const CheckpointHook& hook) {
   const std::int64_t warm_steps = std::llround(scene_.run.warmup / engine_.dt);
-  const std::int64_t meas_steps = std::max<std::int64_t>(1, std::llround(scene_.run.duration / engine_.dt));
+  const std::int64_t meas_steps =
+      std::max<std::int64_t>(1, std::llround(scene_.run.duration / engine_.dt));
   ProgressReporter reporter(progress, steps_done_);
   auto report = [&](const char* phase, double fraction, bool force) {
     reporter(phase, fraction, force, steps_done_, engine_.dt, engine_.grains.size());
   };
 
   report("compaction", 0, true);
-  prepare();
+  prepare(hook.stop);
   start_shear();
   const std::size_t n = engine_.grains.size();
-  const double total_steps = double(steps_done_ - warm_done_ - meas_done_ + warm_steps + meas_steps);
+  const double total_steps =
+      double(steps_done_ - warm_done_ - meas_done_ + warm_steps + meas_steps);
   for (; warm_done_ < warm_steps;) {
     pressure_controlled_step(false);
     ++warm_done_;
@@ -150,7 +162,8 @@ RunData PlaneShear::run(const ProgressCallback& progress, const CheckpointHook& 
   // measurement
   const int strips = std::max(1, int(std::lround(scene_.box.height / scene_.measure.bin_width)));
   if (!measurement_) {
-    start_measurement(measurement_, scene_, measurement_plan(scene_, strips, meas_steps, engine_.dt, kBlocks), n);
+    start_measurement(measurement_, scene_,
+                      measurement_plan(scene_, strips, meas_steps, engine_.dt, kBlocks), n);
   }
   FlowMeasurement& measurement = *measurement_;
   std::vector<double> y_unwrapped(n);
@@ -168,7 +181,8 @@ RunData PlaneShear::run(const ProgressCallback& progress, const CheckpointHook& 
   };
 
   auto& series = series_;
-  const std::int64_t series_every = std::max<std::int64_t>(measurement.sample_every(), meas_steps / 4000);
+  const std::int64_t series_every =
+      std::max<std::int64_t>(measurement.sample_every(), meas_steps / 4000);
   if (meas_done_ == 0) msd_events(0);
   for (std::int64_t k = meas_done_ + 1; k <= meas_steps; ++k) {
     const bool sample = measurement.is_sample(k);
@@ -201,13 +215,17 @@ RunData PlaneShear::run(const ProgressCallback& progress, const CheckpointHook& 
   // results
   RunData data;
   data.series = series_;
-  const double mean_height = height_samples_ ? height_sum_ / double(height_samples_) : engine_.box.height;
+  const double mean_height =
+      height_samples_ ? height_sum_ / double(height_samples_) : engine_.box.height;
   const StripGrid mean_grid{0.0, mean_height / strips, strips, true};
-  measurement.finish(data, mean_grid, shear_rate_ * mean_height, true, {}, warnings_);
-
-  data.stats = run_stats(steps_done_, n, 0, engine_.dt, meas_steps, elapsed_before_ + reporter.elapsed(),
-                         engine_.threads());
-  data.warnings = warnings_;
+  // the driver's state stays as it was: a checkpoint written after run() (a failed final write)
+  // resumes to this same run file
+  std::vector<std::string> warnings = warnings_;
+  measurement.finish(data, mean_grid, shear_rate_ * mean_height, true, {}, warnings);
+  elapsed_before_ += reporter.elapsed();
+  data.stats =
+      run_stats(steps_done_, n, 0, engine_.dt, meas_steps, elapsed_before_, engine_.threads());
+  data.warnings = warnings;
   report("done", 1.0, true);
   return data;
 }
@@ -215,9 +233,31 @@ RunData PlaneShear::run(const ProgressCallback& progress, const CheckpointHook& 
 }  // namespace nlgran::dem
 
 namespace nlgran::dem {
-void PlaneShear::save(StateWriter& w) const { const_cast<PlaneShear*>(this)->state(w); }
+void PlaneShear::save(StateWriter& w) const {
+  const_cast<PlaneShear*>(this)->state(w);
+}
 void PlaneShear::load(StateReader& r) {
+  const double dt = engine_.dt;
   state(r);
-  if (!r.at_end()) throw InputError("checkpoint: data left after the state (written by another version?)");
+  if (!r.at_end())
+    throw InputError("checkpoint: data left after the state (written by another version?)");
+  // a checkpoint is used only if it is a state this scene can be in
+  require_state(engine_.dt == dt, "its time step differs from the scene's");
+  engine_.check_state();
+  const std::size_t n = engine_.grains.size();
+  const double expected = scene_.box.packing_fraction * scene_.box.length * scene_.box.height /
+                          units::mean_disk_area(scene_.grains.polydispersity);
+  require_state(double(n) > 0.5 * expected && double(n) < 1.5 * expected + 10,
+                "its grain count does not fit the scene");
+  const std::int64_t warm_steps = std::llround(scene_.run.warmup / engine_.dt);
+  const std::int64_t meas_steps =
+      std::max<std::int64_t>(1, std::llround(scene_.run.duration / engine_.dt));
+  require_state(warm_done_ >= 0 && warm_done_ <= warm_steps && meas_done_ >= 0 &&
+                    meas_done_ <= meas_steps && steps_done_ >= warm_done_ + meas_done_,
+                "its step counters do not fit the scene");
+  require_state(!measurement_ || warm_done_ == warm_steps, "it measures before the warm-up ended");
+  const int strips = std::max(1, int(std::lround(scene_.box.height / scene_.measure.bin_width)));
+  if (measurement_)
+    measurement_->check_state(measurement_plan(scene_, strips, meas_steps, engine_.dt, kBlocks), n);
 }
 }  // namespace nlgran::dem

@@ -12,6 +12,7 @@
 // MSD on the fly, series).
 #include <cstdint>
 #include <map>
+#include <functional>
 #include <optional>
 #include <random>
 
@@ -30,7 +31,9 @@ class PlaneShear {
   PlaneShear(const Scene& scene, int threads);
 
   /// Packing and compaction; then run() or the benchmark's shear_steps().
-  void prepare();
+  /// `stop`: asked between sweeps of the packing and every 256 steps of the compaction; when
+  /// true, throws RunStopped (nothing to resume: no checkpoint before the compaction ends).
+  void prepare(const std::function<bool()>& stop = {});
   /// The whole run: prepare (if not done), warm-up, measurement. Returns the measurements.
   /// Offers checkpoints to `hook` after the compaction (throws RunStopped when it asks to stop).
   RunData run(const ProgressCallback& progress = {}, const CheckpointHook& hook = {});

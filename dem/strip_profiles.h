@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "core/run_data.h"
+#include "core/state_archive.h"
 #include "dem/force_loop.h"
 #include "dem/grains.h"
 
@@ -57,6 +58,12 @@ class StripProfiles {
   std::map<std::string, ScalarWithError> bulk() const;
 
   int blocks_with_data() const;
+
+  /// After loading a checkpoint: the scene's strips and blocks, sums of that size.
+  void check_state(int strips, int blocks) const {
+    require_state(strips_ == strips && blocks_ == blocks, "the strip or block count differs from the scene's");
+    require_state(sums_.size() == std::size_t(strips_) * std::size_t(blocks_), "profile sums do not match the strips");
+  }
 
   template <class A>
   void state(A& a) {

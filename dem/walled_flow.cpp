@@ -8,27 +8,29 @@
 
 #include "core/error.h"
 #include "dem/flow_measurement.h"
-#include "dem/run_phase.h"
 #include "dem/packing.h"
 #include "dem/restitution.h"
 #include "dem/rough_wall.h"
+#include "dem/run_phase.h"
 
 namespace nlgran::dem {
 
 namespace {
 constexpr double kMaxOverlap = 0.1;  // d
 constexpr int kBlocks = 10;
-constexpr double kWallGap = 0.05;    // d, between the loose packing and the wall grains' tops
+constexpr double kWallGap = 0.05;  // d, between the loose packing and the wall grains' tops
 }  // namespace
 
-WalledFlow::WalledFlow(const Scene& scene, int threads) : scene_(scene), engine_(threads), rng_(scene.seed) {
+WalledFlow::WalledFlow(const Scene& scene, int threads)
+    : scene_(scene), engine_(threads), rng_(scene.seed) {
   if (scene.geometry == Geometry::plane_shear)
     throw InputError(scene.source_path + ": WalledFlow needs a walled geometry");
   engine_.law = ContactLaw::from_material(scene.grains);
-  engine_.dt = scene.run.dt_fraction * mean_collision_time(engine_.law.normal_stiffness, engine_.law.damping_ratio);
+  engine_.dt = scene.run.dt_fraction *
+               mean_collision_time(engine_.law.normal_stiffness, engine_.law.damping_ratio);
 }
 
-void WalledFlow::prepare() {
+void WalledFlow::prepare(const std::function<bool()>& stop) {
   if (prepared_) return;
   const double L = scene_.box.length, H = scene_.box.height;
   const double p = scene_.grains.polydispersity;
@@ -42,8 +44,13 @@ void WalledFlow::prepare() {
   req.periodic_y = false;
   req.packing_fraction = scene_.box.packing_fraction;
   req.polydispersity = p;
+  req.stop = stop;
   Grains flow;
-  generate_loose_packing(req, rng_, flow);
+  try {
+    generate_loose_packing(req, rng_, flow);
+  } catch (const InputError& e) {
+    throw InputError(scene_.source_path + ": " + e.what());
+  }
   flowing_ = flow.size();
   const auto bottom = rough_wall(L, p, rng_);
   const auto top = rough_wall(L, p, rng_);
@@ -73,7 +80,8 @@ void WalledFlow::prepare() {
 
   engine_.mobile_count = flowing_;
   engine_.box = PeriodicXBox{L, H, 0.0};
-  if (scene_.geometry == Geometry::plane_shear_gravity) engine_.body_force = UniformBodyForce{0.0, -scene_.drive.gravity};
+  if (scene_.geometry == Geometry::plane_shear_gravity)
+    engine_.body_force = UniformBodyForce{0.0, -scene_.drive.gravity};
   try {
     engine_.initialise();
   } catch (const std::invalid_argument& e) {
@@ -89,10 +97,13 @@ void WalledFlow::prepare() {
     for (std::int64_t k = 0; k < per_window; ++k) {
       step(false);
       sum += top_.fy / L;
+      if ((k & 255) == 0 && stop && stop()) throw RunStopped("stopped during the compaction");
     }
     calm = std::fabs(sum / double(per_window) - 1.0) < 0.02 ? calm + 1 : 0;
   }
-  if (calm < 10) warnings_.push_back("compaction did not settle within 400 t_i (wall stress off by more than 2%)");
+  if (calm < 10)
+    warnings_.push_back(
+        "compaction did not settle within 400 t_i (wall stress off by more than 2%)");
   prepared_ = true;
 }
 
@@ -105,7 +116,8 @@ void WalledFlow::half_kick_walls() {
 void WalledFlow::set_wall_velocities() {
   Grains& g = engine_.grains;
   for (const Wall* w : {&bottom_, &top_})
-    for (std::size_t i = w->first; i < w->first + w->count; ++i) g.vx[i] = w->vx, g.vy[i] = w->vy, g.omega[i] = 0;
+    for (std::size_t i = w->first; i < w->first + w->count; ++i)
+      g.vx[i] = w->vx, g.vy[i] = w->vy, g.omega[i] = 0;
 }
 
 void WalledFlow::sum_wall_forces() {
@@ -120,8 +132,10 @@ void WalledFlow::sum_wall_forces() {
 void WalledFlow::step(bool record) {
   half_kick_walls();
   set_wall_velocities();
-  if (record) engine_.step<true>();
-  else engine_.step<false>();
+  if (record)
+    engine_.step<true>();
+  else
+    engine_.step<false>();
   sum_wall_forces();
   half_kick_walls();
   set_wall_velocities();
@@ -132,10 +146,12 @@ void WalledFlow::step(bool record) {
 void WalledFlow::check_guards() const {
   auto stop = [&](const std::string& what) {
     std::ostringstream o;
-    o << "step " << steps_done_ << " (t = " << double(steps_done_) * engine_.dt << " t_i): " << what;
+    o << "step " << steps_done_ << " (t = " << double(steps_done_) * engine_.dt
+      << " t_i): " << what;
     throw SimulationError(o.str());
   };
-  if (!std::isfinite(engine_.kinetic_yy) || !std::isfinite(top_.line) || !std::isfinite(bottom_.line))
+  if (!std::isfinite(engine_.kinetic_yy) || !std::isfinite(top_.line) ||
+      !std::isfinite(bottom_.line))
     stop("a velocity or a wall position became NaN or inf");
   if (engine_.max_overlap > kMaxOverlap) {
     std::ostringstream o;
@@ -153,8 +169,9 @@ void WalledFlow::check_guards() const {
     for (std::size_t i = 0; i < flowing_; ++i)
       if (!(g.y[i] > bottom_.line - 0.5) || !(g.y[i] < top_.line + 0.5)) {
         std::ostringstream o;
-        o << "grain " << g.id[i] << " left the flow through the " << (g.y[i] > top_.line ? "top" : "bottom")
-          << " wall (y = " << g.y[i] << ", walls at " << bottom_.line << " and " << top_.line << ")";
+        o << "grain " << g.id[i] << " left the flow through the "
+          << (g.y[i] > top_.line ? "top" : "bottom") << " wall (y = " << g.y[i] << ", walls at "
+          << bottom_.line << " and " << top_.line << ")";
         stop(o.str());
       }
   }
@@ -176,15 +193,16 @@ void WalledFlow::start_drive() {
   driving_ = true;
 }
 
-
 template <class A>
 void WalledFlow::state(A& a) {
   a.tag("walled_flow");
-  a.io(bottom_), a.io(top_), a.io(flowing_), a.io(wall_radius_max_), a.io(prepared_), a.io(driving_);
+  a.io(bottom_), a.io(top_), a.io(flowing_), a.io(wall_radius_max_), a.io(prepared_),
+      a.io(driving_);
   a.io(steps_done_), a.io(warnings_);
   archive_rng(a, rng_);
   engine_.state(a);
-  a.io(warm_done_), a.io(meas_done_), a.io(strips_), a.io(series_), a.io(separation_sum_), a.io(samples_);
+  a.io(warm_done_), a.io(meas_done_), a.io(strips_), a.io(series_), a.io(separation_sum_),
+      a.io(samples_);
   a.io(elapsed_before_);
   archive_measurement(a, measurement_);
   a.tag("walled_flow_end");
@@ -192,13 +210,14 @@ void WalledFlow::state(A& a) {
 
 RunData WalledFlow::run(const ProgressCallback& progress, const CheckpointHook& hook) {
   const std::int64_t warm_steps = std::llround(scene_.run.warmup / engine_.dt);
-  const std::int64_t meas_steps = std::max<std::int64_t>(1, std::llround(scene_.run.duration / engine_.dt));
+  const std::int64_t meas_steps =
+      std::max<std::int64_t>(1, std::llround(scene_.run.duration / engine_.dt));
   ProgressReporter reporter(progress, steps_done_);
   auto report = [&](const char* phase, double fraction, bool force) {
     reporter(phase, fraction, force, steps_done_, engine_.dt, engine_.grains.size());
   };
   report("compaction", 0, true);
-  prepare();
+  prepare(hook.stop);
   start_drive();
   const std::size_t n_all = engine_.grains.size();
   const std::int64_t steps_before_warmup = steps_done_ - warm_done_ - meas_done_;
@@ -216,7 +235,8 @@ RunData WalledFlow::run(const ProgressCallback& progress, const CheckpointHook& 
   const double w = scene_.measure.bin_width;
   if (!measurement_) {
     strips_ = std::max(1, int(std::lround(separation() / w)));
-    start_measurement(measurement_, scene_, measurement_plan(scene_, strips_, meas_steps, engine_.dt, kBlocks), flowing_);
+    start_measurement(measurement_, scene_,
+                      measurement_plan(scene_, strips_, meas_steps, engine_.dt, kBlocks), flowing_);
   }
   FlowMeasurement& measurement = *measurement_;
   const int strips = strips_;
@@ -243,7 +263,8 @@ RunData WalledFlow::run(const ProgressCallback& progress, const CheckpointHook& 
   };
 
   auto& series = series_;
-  const std::int64_t series_every = std::max<std::int64_t>(measurement.sample_every(), meas_steps / 4000);
+  const std::int64_t series_every =
+      std::max<std::int64_t>(measurement.sample_every(), meas_steps / 4000);
   const double L = scene_.box.length;
   if (meas_done_ == 0) msd_events(0);
   for (std::int64_t k = meas_done_ + 1; k <= meas_steps; ++k) {
@@ -260,9 +281,11 @@ RunData WalledFlow::run(const ProgressCallback& progress, const CheckpointHook& 
         series["bottom_wall_y"].push_back(bottom_.line);
         series["separation"].push_back(separation());
         series["top_wall_normal_stress"].push_back(top_.fy / L);
-        series["top_wall_stress_ratio"].push_back(top_.fy != 0 ? std::fabs(top_.fx / top_.fy) : 0.0);
+        series["top_wall_stress_ratio"].push_back(top_.fy != 0 ? std::fabs(top_.fx / top_.fy)
+                                                               : 0.0);
         series["bottom_wall_normal_stress"].push_back(-bottom_.fy / L);
-        series["bottom_wall_stress_ratio"].push_back(bottom_.fy != 0 ? std::fabs(bottom_.fx / bottom_.fy) : 0.0);
+        series["bottom_wall_stress_ratio"].push_back(
+            bottom_.fy != 0 ? std::fabs(bottom_.fx / bottom_.fy) : 0.0);
         series["kinetic_energy"].push_back(engine_.kinetic_energy());
         series["contacts_per_grain"].push_back(2.0 * double(engine_.contacts) / double(flowing_));
       }
@@ -285,7 +308,10 @@ RunData WalledFlow::run(const ProgressCallback& progress, const CheckpointHook& 
     const double yc = (s + 0.5) * w;
     max_displacement[std::size_t(s)] = 0.3 * std::max(w, std::min(yc, mean_separation - yc));
   }
-  measurement.finish(data, mean_grid, std::nullopt, false, max_displacement, warnings_);
+  // the driver's state stays as it was: a checkpoint written after run() (a failed final write)
+  // resumes to this same run file
+  std::vector<std::string> warnings = warnings_;
+  measurement.finish(data, mean_grid, std::nullopt, false, max_displacement, warnings);
 
   // steadiness: the walls and the kinetic energy in the first and last quarter of the measurement
   if (data.series["t"].size() >= 8) {
@@ -295,24 +321,28 @@ RunData WalledFlow::run(const ProgressCallback& progress, const CheckpointHook& 
       for (std::size_t i = 0; i < q; ++i) s += v[last ? v.size() - 1 - i : i];
       return s / double(q);
     };
-    const double ds = quarter_mean(data.series["separation"], true) - quarter_mean(data.series["separation"], false);
+    const double ds = quarter_mean(data.series["separation"], true) -
+                      quarter_mean(data.series["separation"], false);
     if (std::fabs(ds) > 0.25) {
       std::ostringstream o;
-      o << "not steady: the wall separation changed by " << ds << " d between the first and last quarter";
-      warnings_.push_back(o.str());
+      o << "not steady: the wall separation changed by " << ds
+        << " d between the first and last quarter";
+      warnings.push_back(o.str());
     }
     const double e0 = quarter_mean(data.series["kinetic_energy"], false),
                  e1 = quarter_mean(data.series["kinetic_energy"], true);
     if (e0 > 0 && (e1 / e0 > 1.3 || e1 / e0 < 1 / 1.3)) {
       std::ostringstream o;
-      o << "not steady: the kinetic energy changed by " << 100 * (e1 / e0 - 1) << "% between the first and last quarter";
-      warnings_.push_back(o.str());
+      o << "not steady: the kinetic energy changed by " << 100 * (e1 / e0 - 1)
+        << "% between the first and last quarter";
+      warnings.push_back(o.str());
     }
   }
 
+  elapsed_before_ += reporter.elapsed();
   data.stats = run_stats(steps_done_, flowing_, n_all - flowing_, engine_.dt, meas_steps,
-                         elapsed_before_ + reporter.elapsed(), engine_.threads());
-  data.warnings = warnings_;
+                         elapsed_before_, engine_.threads());
+  data.warnings = warnings;
   report("done", 1.0, true);
   return data;
 }
@@ -320,9 +350,37 @@ RunData WalledFlow::run(const ProgressCallback& progress, const CheckpointHook& 
 }  // namespace nlgran::dem
 
 namespace nlgran::dem {
-void WalledFlow::save(StateWriter& w) const { const_cast<WalledFlow*>(this)->state(w); }
+void WalledFlow::save(StateWriter& w) const {
+  const_cast<WalledFlow*>(this)->state(w);
+}
 void WalledFlow::load(StateReader& r) {
+  const double dt = engine_.dt;
   state(r);
-  if (!r.at_end()) throw InputError("checkpoint: data left after the state (written by another version?)");
+  if (!r.at_end())
+    throw InputError("checkpoint: data left after the state (written by another version?)");
+  // a checkpoint is used only if it is a state this scene can be in
+  require_state(engine_.dt == dt, "its time step differs from the scene's");
+  engine_.check_state();
+  const std::size_t n = engine_.grains.size();
+  require_state(flowing_ > 0 && flowing_ == engine_.mobile_count && bottom_.first == flowing_ &&
+                    top_.first == bottom_.first + bottom_.count && top_.first + top_.count == n,
+                "its walls do not match the grains");
+  const double expected = scene_.box.packing_fraction * scene_.box.length * scene_.box.height /
+                          units::mean_disk_area(scene_.grains.polydispersity);
+  require_state(double(flowing_) > 0.5 * expected && double(flowing_) < 1.5 * expected + 10,
+                "its grain count does not fit the scene");
+  const std::int64_t warm_steps = std::llround(scene_.run.warmup / engine_.dt);
+  const std::int64_t meas_steps =
+      std::max<std::int64_t>(1, std::llround(scene_.run.duration / engine_.dt));
+  require_state(warm_done_ >= 0 && warm_done_ <= warm_steps && meas_done_ >= 0 &&
+                    meas_done_ <= meas_steps && steps_done_ >= warm_done_ + meas_done_,
+                "its step counters do not fit the scene");
+  require_state(!measurement_ || warm_done_ == warm_steps, "it measures before the warm-up ended");
+  require_state(
+      strips_ >= 0 && double(strips_) <= 4 * scene_.box.height / scene_.measure.bin_width + 4,
+      "its strip count does not fit the scene");
+  if (measurement_)
+    measurement_->check_state(measurement_plan(scene_, strips_, meas_steps, engine_.dt, kBlocks),
+                              flowing_);
 }
 }  // namespace nlgran::dem

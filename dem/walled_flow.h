@@ -13,6 +13,7 @@
 // the step, the grain and what happened.
 #include <cstdint>
 #include <map>
+#include <functional>
 #include <optional>
 #include <random>
 #include <string>
@@ -36,7 +37,9 @@ class WalledFlow {
   WalledFlow(const Scene& scene, int threads);
 
   /// Packing, walls and compaction under P_w.
-  void prepare();
+  /// `stop`: asked between sweeps of the packing and every 256 steps of the compaction; when
+  /// true, throws RunStopped (nothing to resume: no checkpoint before the compaction ends).
+  void prepare(const std::function<bool()>& stop = {});
   /// The whole run: prepare (if not done), warm-up, measurement. Offers checkpoints to `hook`
   /// after the compaction (throws RunStopped when the hook asks to stop).
   RunData run(const ProgressCallback& progress = {}, const CheckpointHook& hook = {});

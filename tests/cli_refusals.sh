@@ -24,7 +24,7 @@ check range "out of range" run "$data/dt_too_large.toml" -o "$work/run.h5" --qui
 check walled_missing "drive.wall_velocity" run "$data/psg_no_velocity.toml" -o "$work/run.h5" --quiet
 check broken "invalid TOML" run "$data/broken.toml" -o "$work/run.h5" --quiet
 check missing_file "File does not exist" run "$data/does_not_exist.toml" -o "$work/run.h5"
-check bad_threads "not in range 1 to 1024" run "$data/misspelt.toml" -o "$work/run.h5" --threads 0
+check bad_threads "not in range 1 to" run "$data/misspelt.toml" -o "$work/run.h5" --threads 0
 check unknown_command "unknown command 'frobnicate'" frobnicate
 check fit_not_hdf5 "not an HDF5 file" fit-local "$data/misspelt.toml" "$data/broken.toml"
 check predict_model "unknown model 'frob' (allowed: local, ngf, ngf-dynamic, scaling)" \

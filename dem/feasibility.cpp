@@ -1,0 +1,99 @@
+#include "dem/feasibility.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "core/error.h"
+#include "core/units.h"
+#include "dem/restitution.h"
+
+namespace nlgran::dem {
+
+namespace {
+constexpr double kCompactedFraction =
+    0.80;                           // phi after the compaction under P_w (0.80-0.82 measured)
+constexpr double kListSkin = 0.25;  // Engine::skin, d
+constexpr double kMaxSteps = 1e12;  // far beyond any run that can finish; int64-safe
+constexpr double kEngineBytesPerGrain = 1500;  // measured peak 1380 B/grain (bench_plane_shear)
+constexpr double kMaxCompactionTime = 400;     // t_i, the drivers' cap
+
+double grains_of(const Scene& s) {
+  return s.box.packing_fraction * s.box.length * s.box.height /
+         units::mean_disk_area(s.grains.polydispersity);
+}
+double physical_memory() {
+  const long pages = ::sysconf(_SC_PHYS_PAGES), size = ::sysconf(_SC_PAGE_SIZE);
+  return pages > 0 && size > 0 ? double(pages) * double(size) : 0.0;
+}
+}  // namespace
+
+double estimated_run_bytes(const Scene& s) {
+  const double n = grains_of(s);
+  // MSD: each live origin keeps y and a strip per grain; at most all origins live at once
+  const double msd = 12.0 * n * double(s.measure.msd_origins);
+  double frames = 0;
+  if (s.measure.trajectory_every > 0)
+    frames = std::floor(s.run.duration / s.measure.trajectory_every) + 1;
+  return n * kEngineBytesPerGrain + msd + 16.0 * n * frames;
+}
+
+void check_feasible(const Scene& s) {
+  const std::string& file = s.source_path;
+  auto refuse = [&](const std::string& what) { throw InputError(file + ": " + what); };
+  std::ostringstream o;
+  o.precision(4);
+
+  if (s.grains.restitution < minimum_restitution()) {
+    o << "grains.restitution = " << s.grains.restitution << " is below " << minimum_restitution()
+      << ", the least an underdamped linear contact gives (allowed range [" << minimum_restitution()
+      << ", 1])";
+    refuse(o.str());
+  }
+  // the neighbour grid needs three cells across the box, in PS across its compacted height
+  const double cell = (1 + s.grains.polydispersity) + kListSkin;  // 2 a_max + skin (d = 1)
+  if (s.box.length < 3 * cell) {
+    o << "box.length = " << s.box.length << " is too short for grains of polydispersity "
+      << s.grains.polydispersity << ": at least " << 3 * cell << " d (three neighbour cells)";
+    refuse(o.str());
+  }
+  if (s.geometry == Geometry::plane_shear) {
+    const double compacted = s.box.height * s.box.packing_fraction / kCompactedFraction;
+    if (compacted < 3 * cell) {
+      o << "box.height = " << s.box.height
+        << " at box.packing_fraction = " << s.box.packing_fraction
+        << " compacts to a height of about " << compacted << " d, less than three neighbour cells ("
+        << 3 * cell << " d): raise box.height or box.packing_fraction";
+      refuse(o.str());
+    }
+  }
+  const double n = grains_of(s);
+  if (n < 8) {
+    o << "box.length x box.height x box.packing_fraction holds about " << n
+      << " grains: at least 8 are needed";
+    refuse(o.str());
+  }
+  // steps: compaction (at most 400 t_i), warm-up and measurement over dt
+  const double zeta = damping_ratio_for_restitution(s.grains.restitution);
+  const double dt = s.run.dt_fraction * mean_collision_time(s.grains.stiffness, zeta);
+  const double steps = (kMaxCompactionTime + s.run.warmup + s.run.duration) / dt;
+  if (!(steps < kMaxSteps)) {
+    o << "run.warmup + run.duration over the time step (run.dt_fraction = " << s.run.dt_fraction
+      << " of the collision time at grains.stiffness = " << s.grains.stiffness << ") is " << steps
+      << " steps, more than " << kMaxSteps << ": raise run.dt_fraction or shorten the run";
+    refuse(o.str());
+  }
+  const double need = estimated_run_bytes(s), have = physical_memory();
+  if (have > 0 && need > 0.8 * have) {
+    o << "the run needs about " << need / 1e9 << " GB (" << n
+      << " grains from box.length x box.height, " << s.measure.msd_origins
+      << " measure.msd_origins";
+    if (s.measure.trajectory_every > 0) o << ", trajectory frames every measure.trajectory_every";
+    o << "), more than 80% of this machine's " << have / 1e9 << " GB";
+    refuse(o.str());
+  }
+}
+
+}  // namespace nlgran::dem
