@@ -7,12 +7,14 @@
 #include "apps/report_writer.h"
 #include "compare/compare_run.h"
 #include "continuum/predict.h"
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/run_file.h"
 
 namespace nlgran::apps {
 
 int compare_command(const CompareOptions& o) {
+  check_output_path(o.output, "report directory", OutputKind::directory, {o.run, o.scene});
   const RunFile run = read_run_file(o.run);
   const Scene scene = o.scene.empty() ? parse_scene(run.scene_text, o.run + ":/scene", SceneNeeds{false, true})
                                       : read_scene(o.scene, SceneNeeds{false, true});
@@ -64,7 +66,7 @@ void add_compare_command(CLI::App& app, Action& action) {
   cmd->add_option("--models", opts->models, "Comma-separated: local,ngf,ngf-dynamic,scaling (default: all)")
       ->delimiter(',');
   cmd->add_flag("--statics", opts->statics, "Also run the models on the scene's statics (scene-stress)");
-  cmd->add_option("--grid", opts->grid, "Grid cells of the models")->check(CLI::Range(2, 10000000));
+  cmd->add_option("--grid", opts->grid, "Grid cells of the models")->check(CLI::Range(2, kMaxGridCells));
   cmd->add_option("-o,--output", opts->output, "Report directory")->required();
   cmd->add_flag("-q,--quiet", opts->quiet, "Print nothing on success");
   cmd->callback([opts, &action] { action = [opts] { return compare_command(*opts); }; });

@@ -16,6 +16,7 @@ struct DemoOptions {
 };
 
 int demo_command(const DemoOptions& o) {
+  check_output_path(o.dir, "demo directory", OutputKind::directory);
   ensure_directory(o.dir);
   const std::string scene = o.dir + "/scene.toml";
   write_text_file(scene, "scene", kDemoSceneText);

@@ -1,5 +1,10 @@
 // nlgran fit-local RUN.h5... [-o FIT.json]: mu_s and b of mu = mu_s + b I from PS runs.
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include "apps/commands.h"
 #include "core/atomic_file.h"
@@ -17,14 +22,26 @@ struct FitOptions {
 };
 
 int fit_local_command(const FitOptions& o) {
+  if (!o.output.empty()) check_output_path(o.output, "fit", OutputKind::file, o.runs);
   std::vector<dem::LocalLawPoint> points;
+  std::vector<std::pair<dev_t, ino_t>> files;
   for (const auto& path : o.runs) {
+    struct stat st {};
+    if (::stat(path.c_str(), &st) == 0) {
+      const auto key = std::make_pair(st.st_dev, st.st_ino);
+      if (std::find(files.begin(), files.end(), key) != files.end())
+        throw InputError(path + ": listed twice (one run is one point of the fit)");
+      files.push_back(key);
+    }
     const RunFile run = read_run_file(path);
     if (run.geometry != "plane_shear")
       throw InputError(path + ": geometry '" + run.geometry + "': fit-local takes plane_shear runs");
     for (const char* key : {"mu", "inertial_number"})
       if (!run.data.bulk.count(key)) throw InputError(path + ": missing dataset /bulk/" + std::string(key));
     const auto& b = run.data.bulk;
+    for (const char* key : {"mu", "inertial_number"})
+      if (!std::isfinite(b.at(key).value) || !std::isfinite(b.at(key).err) || b.at(key).err < 0)
+        throw InputError(path + ": dataset /bulk/" + std::string(key) + " (or its _err) is not a finite value");
     points.push_back({b.at("inertial_number").value, b.at("inertial_number").err, b.at("mu").value,
                       b.at("mu").err});
   }

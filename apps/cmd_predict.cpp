@@ -9,14 +9,26 @@
 #include "continuum/convergence.h"
 #include "continuum/predict.h"
 #include "continuum/run_stress.h"
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/prediction_file.h"
 #include "core/run_file.h"
 
 namespace nlgran::apps {
 
+namespace {
+constexpr double kMaxTransient = 1e6;  // t_i: CVODE's step count stays bounded, the times printable
+}
+
 int predict_command(const PredictCliOptions& o) {
   const Scene scene = read_scene(o.scene, SceneNeeds{false, true});
+  check_output_path(o.output, "prediction file", OutputKind::file, {o.scene, o.from});
+  if (o.transient != 0 && !(o.transient > 0 && o.transient <= kMaxTransient))
+  {
+    char text[64];
+    std::snprintf(text, sizeof text, "%g", o.transient);
+    throw InputError("--transient " + std::string(text) + " is out of range (0, 1e6] t_i");
+  }
   std::vector<continuum::Model> models;
   try {
     models = continuum::models_from_names(o.models);
@@ -115,7 +127,7 @@ void add_predict_command(CLI::App& app, Action& action) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--models", opts->models, "Comma-separated: local,ngf,ngf-dynamic,scaling (default: all)")
       ->delimiter(',');
-  cmd->add_option("--grid", opts->grid, "Grid cells (default: model.grid of the scene)")->check(CLI::Range(2, 10000000));
+  cmd->add_option("--grid", opts->grid, "Grid cells (default: model.grid of the scene)")->check(CLI::Range(2, kMaxGridCells));
   cmd->add_flag("--convergence", opts->convergence, "Also tabulate error against run time on grids 25 ... 6400");
   cmd->add_option("--transient", opts->transient, "ngf-dynamic: record g(y, t) at 48 log-spaced times up to T t_i")
       ->check(CLI::PositiveNumber);

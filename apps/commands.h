@@ -14,6 +14,9 @@ using Action = std::function<int()>;
 /// The hardware threads: the most --threads accepts (more only busy-wait).
 int max_threads();
 
+/// The most grid cells a model takes (as the scene's model.grid): 1e5 cells take ~50 MB.
+inline constexpr int kMaxGridCells = 100000;
+
 struct RunOptions {
   std::string scene, output;
   int threads = 0;

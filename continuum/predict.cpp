@@ -1,5 +1,7 @@
 #include "continuum/predict.h"
 
+#include <algorithm>
+
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -30,7 +32,12 @@ std::string model_name(Model m) {
 
 std::vector<Model> models_from_names(const std::vector<std::string>& names) {
   std::vector<Model> out;
-  for (const auto& n : names.empty() ? all_model_names() : names) out.push_back(model_from_name(n));
+  for (const auto& n : names.empty() ? all_model_names() : names) {
+    const Model m = model_from_name(n);
+    if (std::find(out.begin(), out.end(), m) != out.end())
+      throw std::invalid_argument("model '" + n + "' is listed twice");
+    out.push_back(m);
+  }
   return out;
 }
 

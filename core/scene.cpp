@@ -202,7 +202,7 @@ const std::vector<KeySpec>& schema() {
                      real_to([](Scene& s) -> double& { return s.model.diffusivity_coefficient; })));
     k.push_back(real("model", "phi", 0, true, 1, true, ALL, R::never, "packing fraction for statics",
                      real_to([](Scene& s) -> double& { return s.model.phi; })));
-    k.push_back(integer("model", "grid", 3, 1e7, ALL, R::never, "grid cells",
+    k.push_back(integer("model", "grid", 3, 1e5, ALL, R::never, "grid cells",
                         int_to([](Scene& s) -> int& { return s.model.grid; })));
     return k;
   }();
