@@ -12,6 +12,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(NLGRAN_NATIVE "Optimise for the build machine's CPU (-march=native)" ON)
 option(NLGRAN_BUILD_TESTS "Build the tests" ON)
 option(NLGRAN_BUILD_BENCH "Build the benchmarks" ON)
+option(NLGRAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (any finding aborts)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(HDF5 REQUIRED COMPONENTS C CXX)
@@ -22,6 +23,10 @@ find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode kinsol)
 find_package(ZLIB REQUIRED)                      # crc32 of checkpoints
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+if(NLGRAN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 if(NLGRAN_NATIVE)
   add_compile_options($<$<CONFIG:Release>:-march=native>)
 endif()

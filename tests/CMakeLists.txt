@@ -41,3 +41,15 @@ set_tests_properties(validation_walled_flows PROPERTIES LABELS validation TIMEOU
 # Every shipped scene is valid.
 add_test(NAME scenes_valid COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scenes_valid.sh $<TARGET_FILE:nlgran>
          ${PROJECT_SOURCE_DIR}/scenes)
+
+# Faults and hostile inputs (full disk through an LD_PRELOAD library, damaged files, outputs that
+# are inputs, stops during the compaction, scenes that cannot run, command-line limits).
+add_library(nlgran_disk_full MODULE faults/disk_full.c)
+target_link_libraries(nlgran_disk_full PRIVATE ${CMAKE_DL_LIBS})
+add_test(NAME cli_faults COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_faults.sh $<TARGET_FILE:nlgran>
+         ${CMAKE_CURRENT_SOURCE_DIR}/data $<TARGET_FILE:nlgran_disk_full>)
+
+# Seeded mutation fuzzing of scenes, run files and checkpoints: never a crash, never exit 1.
+add_test(NAME fuzz COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fuzz.py $<TARGET_FILE:nlgran>
+         ${PROJECT_SOURCE_DIR}/scenes/quick)
+set_tests_properties(fuzz PROPERTIES TIMEOUT 900)

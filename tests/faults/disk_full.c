@@ -43,7 +43,9 @@ static int refuse(int fd, size_t n) {
   return 0;
 }
 
-#define REAL(name) static __typeof__(&name) real_##name; if (!real_##name) real_##name = (__typeof__(&name))dlsym(RTLD_NEXT, #name)
+#define REAL(name)                 \
+  static __typeof__(&name) real_##name; \
+  if (!real_##name) *(void**)(&real_##name) = dlsym(RTLD_NEXT, #name)
 
 int open(const char* path, int flags, ...) {
   REAL(open);
