@@ -178,6 +178,8 @@ FluidityResult integrate_dynamic_fluidity(const Grid& grid, const StressProfile&
   sundials::CvodeMemory mem(CVodeCreate(CV_BDF, ctx.get()));
   if (!J || !ls || !mem) throw std::runtime_error("SUNDIALS allocation failed");
   sundials::check(CVodeInit(mem.get(), cvode_rhs, 0.0, y.get()), "CVodeInit");
+  // failures come back as return flags (a status in the prediction), not as text on stderr
+  sundials::check(CVodeSetErrHandlerFn(mem.get(), sundials::silent_cvode_error, nullptr), "CVodeSetErrHandlerFn");
   sundials::check(CVodeSStolerances(mem.get(), opt.relative_tolerance, 1e-14 * g_ref), "CVodeSStolerances");
   sundials::check(CVodeSetUserData(mem.get(), const_cast<DynamicProblem*>(&problem)), "CVodeSetUserData");
   sundials::check(CVodeSetLinearSolver(mem.get(), ls.get(), J.get()), "CVodeSetLinearSolver");
@@ -258,6 +260,8 @@ FluidityResult newton_steady(const DynamicProblem& problem, const std::vector<do
   const double floor = std::numeric_limits<double>::epsilon() * params.A * params.A / (h * h) / r_ref;
   const double ftol = std::max(1e-14, 10 * floor);
   sundials::check(KINInit(mem.get(), kinsol_residual, u.get()), "KINInit");
+  sundials::check(KINSetErrHandlerFn(mem.get(), sundials::silent_kinsol_error, nullptr), "KINSetErrHandlerFn");
+  sundials::check(KINSetInfoHandlerFn(mem.get(), sundials::silent_kinsol_info, nullptr), "KINSetInfoHandlerFn");
   sundials::check(KINSetUserData(mem.get(), const_cast<DynamicProblem*>(&problem)), "KINSetUserData");
   sundials::check(KINSetLinearSolver(mem.get(), ls.get(), J.get()), "KINSetLinearSolver");
   sundials::check(KINSetJacFn(mem.get(), kinsol_jacobian), "KINSetJacFn");

@@ -40,6 +40,12 @@ using LinearSolver = std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, Sol
 using CvodeMemory = std::unique_ptr<void, CvodeDeleter>;
 using KinsolMemory = std::unique_ptr<void, KinsolDeleter>;
 
+/// Error and info handlers that print nothing: the solvers' failures are return flags, turned
+/// into a model status.
+inline void silent_cvode_error(int, const char*, const char*, char*, void*) {}
+inline void silent_kinsol_error(int, const char*, const char*, char*, void*) {}
+inline void silent_kinsol_info(const char*, const char*, char*, void*) {}
+
 inline Context make_context() {
   SUNContext ctx = nullptr;
   if (SUNContext_Create(nullptr, &ctx) != 0 || !ctx) throw std::runtime_error("SUNContext_Create failed");
