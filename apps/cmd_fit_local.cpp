@@ -1,9 +1,11 @@
-// nlgran fit-local RUN.h5... [-o FIT.json]: mu_s and b of mu = mu_s + b I from PS runs.
+// nlgran fit-local RUN.h5... [-o FIT.json] [--i-max I]: the local law from PS runs, linear
+// (mu_s + b I) and concave (Jop et al.), with a [model] table for scenes.
 #include <sys/stat.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <sstream>
 #include <utility>
 
 #include "apps/commands.h"
@@ -19,7 +21,14 @@ namespace {
 struct FitOptions {
   std::vector<std::string> runs;
   std::string output;
+  double i_max = 1e300;
 };
+
+std::string fixed4(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g", v);
+  return text;
+}
 
 int fit_local_command(const FitOptions& o) {
   if (!o.output.empty()) check_output_path(o.output, "fit", OutputKind::file, o.runs);
@@ -45,30 +54,73 @@ int fit_local_command(const FitOptions& o) {
     points.push_back({b.at("inertial_number").value, b.at("inertial_number").err, b.at("mu").value,
                       b.at("mu").err});
   }
+  // the range to fit (--i-max): the runs outside it are listed but not fitted
+  std::vector<dem::LocalLawPoint> fitted;
+  for (const auto& q : points)
+    if (q.inertial_number <= o.i_max) fitted.push_back(q);
   dem::LocalLawFit fit;
   try {
-    fit = dem::fit_local_law(points);
+    fit = dem::fit_local_law(fitted);
   } catch (const std::invalid_argument& e) {
-    throw InputError(std::string("fit-local: ") + e.what());
+    throw InputError(std::string("fit-local: ") + e.what() + " (with I <= --i-max)");
   }
+  const dem::JopLawFit jop = dem::fit_jop_law(fitted);
+  const bool use_jop = jop.ok && jop.chi2_per_dof < fit.chi2_per_dof;
   std::printf("%-40s %12s %10s %10s %10s\n", "run", "I", "I_err", "mu", "mu_err");
   for (std::size_t k = 0; k < points.size(); ++k)
-    std::printf("%-40s %12.5g %10.2g %10.5f %10.5f\n", o.runs[k].c_str(), points[k].inertial_number,
-                points[k].inertial_number_err, points[k].mu, points[k].mu_err);
-  std::printf("mu_s = %.4f +- %.4f   b = %.3f +- %.3f   chi2/dof = %.2f (%d runs)\n", fit.mu_s,
-              fit.mu_s_err, fit.b, fit.b_err, fit.chi2_per_dof, fit.points);
+    std::printf("%-40s %12.5g %10.2g %10.5f %10.5f%s\n", o.runs[k].c_str(), points[k].inertial_number,
+                points[k].inertial_number_err, points[k].mu, points[k].mu_err,
+                points[k].inertial_number <= o.i_max ? "" : "  (not fitted: I > --i-max)");
+  std::printf("linear  mu = mu_s + b I:                      mu_s = %.4f +- %.4f   b = %.3f +- %.3f   chi2/dof = %.2f (%d runs)\n",
+              fit.mu_s, fit.mu_s_err, fit.b, fit.b_err, fit.chi2_per_dof, fit.points);
+  if (jop.ok)
+    std::printf("jop     mu = mu_s + (mu_2 - mu_s)/(1 + I_0/I): mu_s = %.4f +- %.4f   mu_2 = %.3f +- %.3f   I_0 = %.3g +- %.2g   chi2/dof = %.2f\n",
+                jop.mu_s, jop.mu_s_err, jop.mu_2, jop.mu_2_err, jop.I_0, jop.I_0_err, jop.chi2_per_dof);
+  else
+    std::printf("jop     not fitted (needs three different I and a fit that converges)\n");
+  // a [model] table for a scene: the law with the smaller chi2/dof, the other one as comments
+  std::ostringstream snippet;
+  snippet.precision(4);
+  snippet << "[model]\n";
+  const std::string lin = "mu_s = " + fixed4(fit.mu_s) + "\nb = " + fixed4(fit.b) + "\n";
+  std::string jop_text;
+  if (jop.ok)
+    jop_text = "local_law = \"jop\"\nmu_s = " + fixed4(jop.mu_s) + "\nmu_2 = " + fixed4(jop.mu_2) + "\nI_0 = " +
+               fixed4(jop.I_0) + "\n";
+  auto commented = [](const std::string& text) {
+    std::string out;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) out += "# " + line + "\n";
+    return out;
+  };
+  if (use_jop) snippet << "# mu(I) of Jop, Forterre & Pouliquen (smaller chi2/dof than the linear law)\n" << jop_text << "# the linear law:\n" << commented(lin);
+  else snippet << "# mu = mu_s + b I\n" << lin << (jop.ok ? "# the law of Jop, Forterre & Pouliquen:\n" + commented(jop_text) : "");
+  std::printf("\n%s", snippet.str().c_str());
   if (!o.output.empty()) {
     JsonWriter j;
     j.begin_object();
-    j.value("model", std::string("mu = mu_s + b I"));
+    j.value("i_max", o.i_max);
+    j.begin_object("linear");
+    j.value("law", std::string("mu = mu_s + b I"));
     j.value("mu_s", fit.mu_s).value("mu_s_err", fit.mu_s_err);
     j.value("b", fit.b).value("b_err", fit.b_err);
     j.value("chi2_per_dof", fit.chi2_per_dof).value("runs", (long long)fit.points);
+    j.end_object();
+    j.begin_object("jop");
+    j.value("law", std::string("mu = mu_s + (mu_2 - mu_s) / (1 + I_0 / I)"));
+    j.flag("ok", jop.ok);
+    j.value("mu_s", jop.mu_s).value("mu_s_err", jop.mu_s_err);
+    j.value("mu_2", jop.mu_2).value("mu_2_err", jop.mu_2_err);
+    j.value("I_0", jop.I_0).value("I_0_err", jop.I_0_err);
+    j.value("chi2_per_dof", jop.chi2_per_dof).value("runs", (long long)jop.points);
+    j.end_object();
+    j.value("model_snippet", snippet.str());
     j.begin_object("points");
     for (std::size_t k = 0; k < points.size(); ++k) {
       j.begin_object(o.runs[k]);
       j.value("inertial_number", points[k].inertial_number).value("inertial_number_err", points[k].inertial_number_err);
       j.value("mu", points[k].mu).value("mu_err", points[k].mu_err);
+      j.flag("fitted", points[k].inertial_number <= o.i_max);
       j.end_object();
     }
     j.end_object();
@@ -81,9 +133,11 @@ int fit_local_command(const FitOptions& o) {
 
 void add_fit_local_command(CLI::App& app, Action& action) {
   auto opts = std::make_shared<FitOptions>();
-  CLI::App* cmd = app.add_subcommand("fit-local", "Fit mu = mu_s + b I to a set of plane-shear runs");
+  CLI::App* cmd = app.add_subcommand("fit-local", "Fit the local law mu(I) (linear and Jop et al.) to plane-shear runs");
   cmd->add_option("runs", opts->runs, "Run files (HDF5) of plane_shear scenes")->required()->check(CLI::ExistingFile);
-  cmd->add_option("-o,--output", opts->output, "Write the fit as JSON");
+  cmd->add_option("-o,--output", opts->output, "Write the fits (both laws, the [model] snippet) as JSON");
+  cmd->add_option("--i-max", opts->i_max, "Fit only the runs with I <= this (the others are listed)")
+      ->check(CLI::PositiveNumber);
   cmd->callback([opts, &action] { action = [opts] { return fit_local_command(*opts); }; });
 }
 

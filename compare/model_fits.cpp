@@ -104,7 +104,7 @@ struct ScalingFunctor {
   int inputs() const { return 2; }
   int values() const { return int(d.y.size()); }
   int operator()(const InputType& x, ValueType& f) const {
-    continuum::ScalingParams p{mu_0, std::exp(x[0]), std::exp(x[1]), 0.0};
+    continuum::ScalingParams p{mu_0, std::exp(x[0]), std::exp(x[1]), continuum::LocalLaw{mu_0}};
     const auto r = continuum::scaling_inertial_number(y_all, mu_all, p);
     for (std::size_t k = 0; k < d.y.size(); ++k)
       f[Eigen::Index(k)] = (log_or_floor(r.inertial_number[d.strip[k]]) - d.log_dem[k]) / d.sigma[k];

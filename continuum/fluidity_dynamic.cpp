@@ -37,7 +37,7 @@ struct DynamicProblem {
       local_fluidity[i] = p.local.fluidity(s.mu[i], s.pressure[i]);
       inv_volume[i] = 1.0 / grid.control_volume(i);
       linear[i] = p.local.mu_s - s.mu[i];
-      quadratic[i] = p.local.b * s.mu[i] / std::sqrt(s.pressure[i]);
+      quadratic[i] = p.local.secant_slope(s.mu[i]) * s.mu[i] / std::sqrt(s.pressure[i]);
     }
     fixed.assign(n, 0);
     fixed_value.assign(n, 0.0);

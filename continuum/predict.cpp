@@ -48,7 +48,17 @@ const std::vector<std::string>& all_model_names() {
 
 namespace {
 
-FluidityParams fluidity_params(const ModelParams& p) { return {{p.mu_s, p.b}, p.A, p.t0}; }
+LocalLaw local_law_of(const ModelParams& p) {
+  LocalLaw law;
+  law.mu_s = p.mu_s;
+  law.b = p.b;
+  law.form = p.local_law == "jop" ? LocalLaw::Form::jop : LocalLaw::Form::linear;
+  law.mu_2 = p.mu_2;
+  law.I_0 = p.I_0;
+  return law;
+}
+
+FluidityParams fluidity_params(const ModelParams& p) { return {local_law_of(p), p.A, p.t0}; }
 
 WallConditions wall_conditions(const ModelParams& p) {
   const WallCondition w = WallCondition::from_key(p.wall_bc);
@@ -57,7 +67,13 @@ WallConditions wall_conditions(const ModelParams& p) {
 
 void record_parameters(ModelPrediction& out, Model model, const ModelParams& p) {
   out.parameters["mu_s"] = p.mu_s;
-  out.parameters["b"] = p.b;
+  out.text_parameters["local_law"] = p.local_law;
+  if (p.local_law == "jop") {
+    out.parameters["mu_2"] = p.mu_2;
+    out.parameters["I_0"] = p.I_0;
+  } else {
+    out.parameters["b"] = p.b;
+  }
   out.parameters["diffusivity_coefficient"] = p.diffusivity_coefficient;
   if (model == Model::ngf || model == Model::ngf_dynamic) {
     out.parameters["A"] = p.A;
@@ -68,7 +84,7 @@ void record_parameters(ModelPrediction& out, Model model, const ModelParams& p) 
     out.parameters["scaling_A"] = p.scaling_A;
     out.parameters["scaling_B"] = p.scaling_B;
     out.parameters["mu_0"] = p.mu_s;
-    out.parameters["c_plus"] = 1.0 / p.b;
+
   }
 }
 
@@ -98,7 +114,7 @@ ModelPrediction predict_on_stress(Model model, const Grid& grid, const StressPro
   out.shear_rate.assign(n, 0.0);
   out.inertial_number.assign(n, 0.0);
   record_parameters(out, model, p);
-  const LocalLaw law{p.mu_s, p.b};
+  const LocalLaw law = local_law_of(p);
 
   auto take_fluidity = [&](const FluidityResult& r) {
     out.fluidity = r.fluidity;
@@ -142,7 +158,7 @@ ModelPrediction predict_on_stress(Model model, const Grid& grid, const StressPro
       break;
     }
     case Model::scaling: {
-      const ScalingParams sp{p.mu_s, p.scaling_A, p.scaling_B, 1.0 / p.b};
+      const ScalingParams sp{p.mu_s, p.scaling_A, p.scaling_B, local_law_of(p)};
       const ScalingResult r = scaling_inertial_number(stress.y, stress.mu, sp);
       out.status = r.status;
       out.inertial_number = r.inertial_number;
@@ -193,9 +209,9 @@ ModelPrediction predict_plane_shear_gravity(Model model, const Grid& grid, doubl
   SteadyFluiditySolver steady;
   FluidityResult fluidity;
   std::vector<double> shear_rate;
-  const FluidityParams fp{{p.mu_s, p.b}, p.A, p.t0};
+  const FluidityParams fp = fluidity_params(p);
   const WallCondition wall = WallCondition::from_key(p.wall_bc);
-  const LocalLaw law{p.mu_s, p.b};
+  const LocalLaw law = local_law_of(p);
   auto flow_at = [&](double tau) {
     plane_shear_gravity_statics(grid, phi, gravity, tau, stress);
     const std::size_t n = grid.nodes();
@@ -287,7 +303,7 @@ ModelPrediction predict_from_scene(Model model, const Scene& scene, int cells, c
   const ModelParams& p = scene.model;
   switch (scene.geometry) {
     case Geometry::plane_shear: {
-      auto out = predict_on_stress(model, grid, plane_shear_statics(grid, p.mu_s + p.b * scene.drive.inertial_number),
+      auto out = predict_on_stress(model, grid, plane_shear_statics(grid, local_law_of(p).mu(scene.drive.inertial_number)),
                                    p, "scene-stress", opt);
       out.parameters["inertial_number_imposed"] = scene.drive.inertial_number;
       return out;

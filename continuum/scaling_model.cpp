@@ -31,7 +31,7 @@ ScalingResult scaling_inertial_number(const std::vector<double>& y, const std::v
   for (std::size_t i = 0; i < n; ++i) {
     const double a = std::fabs(mu[i] - p.mu_0);
     if (mu[i] > p.mu_0) {
-      out.inertial_number[i] = a * p.c_plus;
+      out.inertial_number[i] = p.above.inertial_number(mu[i]);
       continue;
     }
     if (out.yield_points.empty()) {

@@ -67,6 +67,11 @@ JsonWriter& JsonWriter::value(const std::string& k, long long v) {
   out_ += std::to_string(v);
   return *this;
 }
+JsonWriter& JsonWriter::flag(const std::string& k, bool v) {
+  key(k);
+  out_ += v ? "true" : "false";
+  return *this;
+}
 JsonWriter& JsonWriter::array(const std::string& k, const std::vector<double>& v) {
   key(k);
   out_ += "[";

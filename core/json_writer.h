@@ -1,5 +1,5 @@
 #pragma once
-// A minimal JSON writer for reports (objects, numbers, strings); non-finite numbers become null.
+// A minimal JSON writer for reports (objects, numbers, strings, booleans); non-finite numbers become null.
 #include <string>
 #include <vector>
 
@@ -12,6 +12,7 @@ class JsonWriter {
   JsonWriter& value(const std::string& key, double v);
   JsonWriter& value(const std::string& key, const std::string& v);
   JsonWriter& value(const std::string& key, long long v);
+  JsonWriter& flag(const std::string& key, bool v);  ///< true | false
   JsonWriter& array(const std::string& key, const std::vector<double>& v);
   std::string str() const { return out_ + "\n"; }
 

@@ -185,6 +185,14 @@ const std::vector<KeySpec>& schema() {
                      real_to([](Scene& s) -> double& { return s.model.mu_s; })));
     k.push_back(real("model", "b", 0, true, 100, false, ALL, R::never, "local-law slope",
                      real_to([](Scene& s) -> double& { return s.model.b; })));
+    k.push_back({"model", "local_law", Kind::text, 0, 0, false, false, ALL, R::never,
+                 "form of the local law mu(I)",
+                 [](Scene& s, const toml::node& n) { s.model.local_law = n.as_string()->get(); },
+                 {"linear", "jop"}});
+    k.push_back(real("model", "mu_2", 0, true, 10, false, ALL, R::never, "jop law: mu as I -> infinity",
+                     real_to([](Scene& s) -> double& { return s.model.mu_2; })));
+    k.push_back(real("model", "I_0", 0, true, 100, false, ALL, R::never, "jop law: I half-way from mu_s to mu_2",
+                     real_to([](Scene& s) -> double& { return s.model.I_0; })));
     k.push_back(real("model", "A", 0, false, 100, false, ALL, R::never, "non-local amplitude",
                      real_to([](Scene& s) -> double& { return s.model.A; })));
     k.push_back(real("model", "t0", 0, true, 1e6, false, ALL, R::never, "fluidity time scale",
@@ -382,6 +390,9 @@ Scene parse_scene(const std::string& text, const std::string& origin, SceneNeeds
     scene.name = stem;
   }
   // cross-key checks
+  if (scene.model.local_law == "jop" && !(scene.model.mu_2 > scene.model.mu_s))
+    check.fail(0, "key 'model.mu_2' = " + std::to_string(scene.model.mu_2) +
+                      " must exceed model.mu_s = " + std::to_string(scene.model.mu_s) + " (local_law = \"jop\")");
   if (needs.dem && scene.measure.bin_width > scene.box.height / 2)
     check.fail(0, "key 'measure.bin_width' = " + std::to_string(scene.measure.bin_width) +
                       " must be at most half of box.height");

@@ -52,6 +52,9 @@ struct MeasureParams {
 struct ModelParams {
   double mu_s = 0.26;
   double b = 1.1;
+  std::string local_law = "linear";  ///< linear (mu_s + b I) | jop (mu_s + (mu_2 - mu_s) / (1 + I_0 / I))
+  double mu_2 = 0.64;                ///< jop: mu as I -> infinity
+  double I_0 = 0.279;                ///< jop: I half-way from mu_s to mu_2
   double A = 0.8;
   double t0 = 1.0;
   std::string wall_bc = "neumann";  ///< neumann | local | zero

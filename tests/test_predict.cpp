@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "continuum/predict.h"
+#include "core/error.h"
 #include "core/prediction_file.h"
 
 using namespace nlgran;
@@ -146,4 +147,35 @@ TEST_CASE("the dynamic transient with a tiny t0 is reported in t_i", "[continuum
   CHECK(m.transient.t[1] == Approx(1e-9));
   for (std::size_t i = 0; i < m.y.size(); ++i)
     CHECK(m.transient.fluidity[m.y.size() + i] == Approx(m.fluidity[i]).epsilon(1e-4).margin(1e-9));
+}
+
+TEST_CASE("with the Jop law every model inverts mu(I) in plane shear and keeps g = g_loc", "[continuum][predict]") {
+  Scene s;
+  s.geometry = Geometry::plane_shear;
+  s.name = "jop";
+  s.box.height = 20;
+  s.model.local_law = "jop";
+  s.model.mu_s = 0.26;
+  s.model.mu_2 = 0.7;
+  s.model.I_0 = 0.3;
+  for (double I : {1e-4, 0.01, 0.3, 3.0}) {
+    s.drive.inertial_number = I;
+    for (const auto& name : {"local", "ngf", "ngf-dynamic"}) {
+      const ModelPrediction m = predict_from_scene(model_from_name(name), s, 50);
+      INFO(name << " I = " << I << " status " << m.status);
+      REQUIRE(m.converged);
+      for (double v : m.inertial_number) CHECK(v == Approx(I).epsilon(1e-6));
+      if (!m.fluidity.empty())
+        for (std::size_t k = 0; k < m.fluidity.size(); ++k)
+          CHECK(m.fluidity[k] == Approx(m.shear_rate[k] / m.mu[k]).epsilon(1e-9));
+      CHECK(m.text_parameters.at("local_law") == "jop");
+    }
+  }
+}
+
+TEST_CASE("a Jop-law scene needs mu_2 above mu_s", "[continuum][scene]") {
+  CHECK_THROWS_AS(parse_scene("geometry = \"plane_shear\"\n[box]\nheight = 10\n[drive]\ninertial_number = 0.1\n"
+                              "[model]\nlocal_law = \"jop\"\nmu_s = 0.3\nmu_2 = 0.2\n",
+                              "jop.toml", SceneNeeds{false, true}),
+                  InputError);
 }

@@ -19,7 +19,7 @@ TEST_CASE("yield points of a Poiseuille stress profile", "[continuum][scaling]")
 }
 
 TEST_CASE("the scaling law far below yield, at the yield point and above it", "[continuum][scaling]") {
-  const ScalingParams p{0.26, 0.002, 0.03, 1 / 1.1};
+  const ScalingParams p{0.26, 0.002, 0.03, LocalLaw{0.26, 1.1}};
   const double slope = 0.005;  // mu = 0.26 + slope (y - 10)
   std::vector<double> y, mu;
   for (int i = 0; i <= 2000; ++i) y.push_back(0.01 * i), mu.push_back(0.26 + slope * (0.01 * i - 10));
