@@ -32,6 +32,7 @@ struct MsdTable {
   std::vector<std::int64_t> count;      ///< grain-origin pairs behind each value
   std::vector<double> bulk_value;       ///< all grains, [lag]
   std::vector<std::int64_t> bulk_count;
+  std::vector<double> alpha, alpha_err;  ///< local exponent d ln MSD / d ln t and its error, [strip * lags + lag]
 };
 
 struct RunStats {

@@ -54,6 +54,10 @@ void write_run_file(const std::string& path, const Scene& scene, const RunData& 
       m.write("count", data.msd.count, rows);
       m.write("bulk_value", data.msd.bulk_value);
       m.write("bulk_count", data.msd.bulk_count);
+      if (!data.msd.alpha.empty()) {
+        m.write("alpha", data.msd.alpha, rows);
+        m.write("alpha_err", data.msd.alpha_err, rows);
+      }
     }
     if (!data.bulk.empty()) {
       h5::Handle b = f.group("bulk");
@@ -198,6 +202,10 @@ RunFile read_run_file(const std::string& path) {
     d.msd.count = check.counts(m, "msd", "count", d.msd.value.size(), "MSD values");
     if (m.has("bulk_value")) d.msd.bulk_value = check.exactly(m, "msd", "bulk_value", lags, "lags");
     if (m.has("bulk_count")) d.msd.bulk_count = check.counts(m, "msd", "bulk_count", lags, "lags");
+    if (m.has("alpha")) {
+      d.msd.alpha = check.exactly(m, "msd", "alpha", d.msd.value.size(), "MSD values");
+      d.msd.alpha_err = check.exactly(m, "msd", "alpha_err", d.msd.value.size(), "MSD values");
+    }
   }
   if (f.has("series")) {
     h5::Handle s = f.open_group("series");

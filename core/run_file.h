@@ -5,7 +5,8 @@
 //   /run         attrs steps, grains, wall_grains, dt, simulated_time, measured_time,
 //                wall_seconds, threads, particle_steps_per_second
 //   /profiles    y, <name>, <name>_err, <name>_count
-//   /msd         t, value [strip x lag], count, bulk_value, bulk_count
+//   /msd         t, value [strip x lag], count, alpha and alpha_err [strip x lag] (local
+//                exponent and its error from the origin groups), bulk_value, bulk_count
 //   /bulk        (PS) scalar datasets <name>, <name>_err; attrs diffusivity_t_min/_t_max
 //   /series      t and the time series
 #include <string>

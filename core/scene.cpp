@@ -177,6 +177,10 @@ const std::vector<KeySpec>& schema() {
                  [](Scene& s, const toml::node& n) { s.measure.cage_events = n.as_boolean()->get(); }});
     k.push_back(real("measure", "cage_radius", 0, true, 10, false, ALL, R::never, "in d",
                      real_to([](Scene& s) -> double& { return s.measure.cage_radius; })));
+    k.push_back({"measure", "msd_frame", Kind::text, 0, 0, false, false, ALL, R::never,
+                 "frame of the MSD displacements",
+                 [](Scene& s, const toml::node& n) { s.measure.msd_frame = n.as_string()->get(); },
+                 {"breathing", "lab"}});
     k.push_back(real("measure", "caging_alpha", 0, true, 1, true, ALL, R::never,
                      "MSD exponent below which a strip is caged",
                      real_to([](Scene& s) -> double& { return s.measure.caging_alpha; })));

@@ -39,10 +39,56 @@ DiffusivityFit fit_diffusivity(const std::vector<double>& t, const std::vector<d
                                const DiffusivityCriteria& c) {
   DiffusivityFit fit;
   const std::size_t n = t.size();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  fit.alpha.assign(n, nan);
+  fit.alpha_err.assign(n, nan);
   if (n < 3) return fit;
   const std::vector<double> alpha = local_exponent(t, m);
+  fit.alpha = alpha;
+  // alpha's error from the groups of origins, and the lags it can be trusted at
+  std::vector<std::vector<double>> group_alpha;
+  for (const auto& g : groups) group_alpha.push_back(local_exponent(t, g));
+  std::size_t trusted = n;  // number of trusted lags
+  for (std::size_t k = 0; k < n; ++k) {
+    double s = 0, ss = 0;
+    int count = 0;
+    for (const auto& a : group_alpha)
+      if (std::isfinite(a[k])) s += a[k], ss += a[k] * a[k], ++count;
+    if (count >= 2) {
+      const double mean = s / count;
+      fit.alpha_err[k] = std::sqrt(std::max(0.0, ss / count - mean * mean) * count / (count - 1) / count);
+    }
+    if (trusted == n && std::isfinite(alpha[k]) && std::isfinite(fit.alpha_err[k]) &&
+        fit.alpha_err[k] > c.alpha_error_limit)
+      trusted = k;
+  }
+  if (trusted < 3) trusted = std::min<std::size_t>(n, 3);
+  fit.trusted_until = t[trusted - 1];
+  // onset of diffusion: from here on every trusted lag has |alpha - 1| <= onset_tolerance
+  std::size_t onset = trusted;
+  for (std::size_t k = trusted; k-- > 0;) {
+    if (!(std::isfinite(alpha[k]) && std::fabs(alpha[k] - 1) <= c.onset_tolerance)) break;
+    onset = k;
+  }
+  if (onset < trusted) fit.onset_time = t[onset];
+  // caging: a significant sub-diffusive dip of alpha after the ballistic regime, before the onset
+  std::size_t start = trusted;
+  for (std::size_t k = 0; k < trusted; ++k)
+    if (std::isfinite(alpha[k]) && alpha[k] < 1.5) {
+      start = k;
+      break;
+    }
+  fit.alpha_min = 1;
+  std::size_t dip = n;
+  for (std::size_t k = start; k < std::min(onset, trusted); ++k)
+    if (std::isfinite(alpha[k]) && alpha[k] < fit.alpha_min) fit.alpha_min = alpha[k], dip = k;
+  if (dip < n) {
+    fit.alpha_min_err = std::isfinite(fit.alpha_err[dip]) ? fit.alpha_err[dip] : 0.0;
+    fit.alpha_min_time = t[dip];
+    fit.caged = fit.alpha_min + 2 * fit.alpha_min_err < c.caging_alpha && usable(m[dip]) && m[dip] < c.cage_msd_limit;
+  }
   auto allowed = [&](std::size_t k) {
-    if (!usable(m[k])) return false;
+    if (k >= trusted || !usable(m[k])) return false;
     if (c.shear_rate > 0 && t[k] * c.shear_rate < c.min_strain) return false;
     return std::sqrt(m[k]) <= c.max_displacement;
   };
@@ -88,17 +134,6 @@ DiffusivityFit fit_diffusivity(const std::vector<double>& t, const std::vector<d
     for (double d : per_group) var += (d - mean) * (d - mean);
     fit.err = std::sqrt(var / double(per_group.size() - 1) / double(per_group.size()));
   }
-  // caging: dip of alpha between the ballistic regime and the diffusive window
-  std::size_t start = n;
-  for (std::size_t k = 0; k < n; ++k)
-    if (std::isfinite(alpha[k]) && alpha[k] < 1.5) {
-      start = k;
-      break;
-    }
-  fit.alpha_min = 1;
-  for (std::size_t k = start; k < lo && k < n; ++k)
-    if (std::isfinite(alpha[k])) fit.alpha_min = std::min(fit.alpha_min, alpha[k]);
-  fit.caged = fit.alpha_min < c.caging_alpha;
   return fit;
 }
 

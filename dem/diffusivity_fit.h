@@ -7,8 +7,16 @@
 // the walls). Fit Delta^2 = 2 D t + c by least squares weighted by 1/Delta^4 (relative errors);
 // the intercept absorbs a ballistic or caged offset. Error: the same fit repeated on each group
 // of origins, err = std / sqrt(groups).
+// Statistics: alpha(t) of every group of origins (groups are contiguous stretches of the run)
+// gives alpha's error, std / sqrt(groups); the curve is trusted up to the last lag before that
+// error first exceeds alpha_error_limit (at long lags few independent intervals remain and alpha
+// wanders). The diffusive window, the onset and the caging only use trusted lags.
+// Onset of diffusion: the earliest lag from which |alpha - 1| <= onset_tolerance at every later
+// trusted lag (NaN if the last trusted lag is not diffusive); stored as a time and a strain.
 // Caging: alpha_min = the smallest alpha between the end of the ballistic regime (first lag with
-// alpha < 1.5) and the start of the diffusive window; caged when alpha_min < caging_alpha.
+// alpha < 1.5) and the onset (or the last trusted lag); caged when alpha_min is significantly
+// below caging_alpha (alpha_min + 2 err < caging_alpha) while the grains are still inside a cage
+// (Delta^2 < cage_msd_limit d^2 there): a sub-diffusive dip, not only a slow approach to alpha = 1.
 #include <limits>
 #include <vector>
 
@@ -20,6 +28,9 @@ struct DiffusivityCriteria {
   double max_displacement = std::numeric_limits<double>::infinity();
   double slope_tolerance = 0.25;
   double caging_alpha = 0.5;
+  double onset_tolerance = 0.1;
+  double alpha_error_limit = 0.1;
+  double cage_msd_limit = 0.25;
 };
 
 struct DiffusivityFit {
@@ -27,8 +38,12 @@ struct DiffusivityFit {
   double t_min = 0, t_max = 0;  ///< fit window
   int lags_used = 0;
   bool diffusive = false;       ///< a window meeting the criteria was found
-  double alpha_min = 1;
+  double alpha_min = 1, alpha_min_err = 0;
+  double alpha_min_time = std::numeric_limits<double>::quiet_NaN();
   bool caged = false;
+  std::vector<double> alpha, alpha_err;  ///< local exponent per lag and its error (NaN where undefined)
+  double trusted_until = 0;              ///< last trusted lag (t_i)
+  double onset_time = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// Local exponent of a curve on log-spaced t (NaN where undefined).

@@ -70,7 +70,9 @@ void FlowMeasurement::finish(RunData& data, const StripGrid& mean_grid, std::opt
   data.msd = msd_.table();
 
   const std::size_t lags = data.msd.t.size();
-  ProfileColumn diff, diffusive, caged, alpha_min, t_min, t_max;
+  ProfileColumn diff, diffusive, caged, alpha_min, t_min, t_max, onset_time, onset_strain, trusted;
+  data.msd.alpha.assign(data.msd.value.size(), std::numeric_limits<double>::quiet_NaN());
+  data.msd.alpha_err = data.msd.alpha;
   const auto& shear_col = data.profiles.columns.at("shear_rate");
   for (int s = 0; s < plan_.strips; ++s) {
     std::vector<double> curve(data.msd.value.begin() + std::ptrdiff_t(std::size_t(s) * lags),
@@ -91,7 +93,13 @@ void FlowMeasurement::finish(RunData& data, const StripGrid& mean_grid, std::opt
     diff.count.push_back(count);
     diffusive.value.push_back(estimate ? 1 : 0), diffusive.err.push_back(0), diffusive.count.push_back(count);
     caged.value.push_back(fit.caged ? 1 : 0), caged.err.push_back(0), caged.count.push_back(count);
-    alpha_min.value.push_back(fit.alpha_min), alpha_min.err.push_back(0), alpha_min.count.push_back(count);
+    alpha_min.value.push_back(fit.alpha_min), alpha_min.err.push_back(fit.alpha_min_err), alpha_min.count.push_back(count);
+    onset_time.value.push_back(fit.onset_time), onset_time.err.push_back(0), onset_time.count.push_back(count);
+    onset_strain.value.push_back(fit.onset_time * c.shear_rate), onset_strain.err.push_back(0);
+    onset_strain.count.push_back(count);
+    trusted.value.push_back(fit.trusted_until), trusted.err.push_back(0), trusted.count.push_back(count);
+    std::copy(fit.alpha.begin(), fit.alpha.end(), data.msd.alpha.begin() + std::ptrdiff_t(std::size_t(s) * lags));
+    std::copy(fit.alpha_err.begin(), fit.alpha_err.end(), data.msd.alpha_err.begin() + std::ptrdiff_t(std::size_t(s) * lags));
     t_min.value.push_back(fit.t_min), t_min.err.push_back(0), t_min.count.push_back(fit.lags_used);
     t_max.value.push_back(fit.t_max), t_max.err.push_back(0), t_max.count.push_back(fit.lags_used);
   }
@@ -113,6 +121,9 @@ void FlowMeasurement::finish(RunData& data, const StripGrid& mean_grid, std::opt
   data.profiles.columns["alpha_min"] = alpha_min;
   data.profiles.columns["diffusivity_t_min"] = t_min;
   data.profiles.columns["diffusivity_t_max"] = t_max;
+  data.profiles.columns["diffusion_onset_time"] = onset_time;
+  data.profiles.columns["diffusion_onset_strain"] = onset_strain;
+  data.profiles.columns["msd_trusted_until"] = trusted;
   if (!bulk) return;
 
   std::vector<std::vector<double>> bulk_groups;
@@ -122,7 +133,8 @@ void FlowMeasurement::finish(RunData& data, const StripGrid& mean_grid, std::opt
   bulk_criteria.caging_alpha = plan_.caging_alpha;
   const DiffusivityFit bulk_fit = fit_diffusivity(data.msd.t, data.msd.bulk_value, bulk_groups, bulk_criteria);
   data.bulk["diffusivity"] = {bulk_fit.value, bulk_fit.err};
-  data.bulk["alpha_min"] = {bulk_fit.alpha_min, 0};
+  data.bulk["alpha_min"] = {bulk_fit.alpha_min, bulk_fit.alpha_min_err};
+  data.bulk["diffusion_onset_strain"] = {bulk_fit.onset_time * bulk_criteria.shear_rate, 0};
   data.diffusivity_window = {{"t_min", bulk_fit.t_min}, {"t_max", bulk_fit.t_max}};
   if (!bulk_fit.diffusive)
     warnings.push_back("the bulk MSD has no diffusive window: run longer for a reliable diffusivity");

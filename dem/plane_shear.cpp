@@ -131,6 +131,7 @@ void PlaneShear::state(A& a) {
   engine_.state(a);
   a.io(warm_done_), a.io(meas_done_), a.io(series_), a.io(height_sum_), a.io(height_samples_),
       a.io(elapsed_before_);
+  a.io(msd_reference_height_);
   archive_measurement(a, measurement_);
   a.tag("plane_shear_end");
 }
@@ -168,13 +169,18 @@ RunData PlaneShear::run(const ProgressCallback& progress, const CheckpointHook& 
   FlowMeasurement& measurement = *measurement_;
   std::vector<double> y_unwrapped(n);
   std::vector<int> strip_of(n);
+  // the MSD frame: y in units of the cell height at the start of the measurement, so that the
+  // affine breathing of the pressure-controlled cell does not count as displacement
+  if (meas_done_ == 0) msd_reference_height_ = engine_.box.height;
+  const bool breathing = scene_.measure.msd_frame == "breathing";
   auto msd_events = [&](std::int64_t k) {
     if (!measurement.msd_due(k)) return;
     const auto& g = engine_.grains;
     const double h = engine_.box.height;
+    const double scale = breathing ? msd_reference_height_ / h : 1.0;
     const StripGrid grid{0.0, h / strips, strips, true};
     for (std::size_t i = 0; i < n; ++i) {
-      y_unwrapped[g.id[i]] = g.y[i] + double(g.image_y[i]) * h;
+      y_unwrapped[g.id[i]] = (g.y[i] + double(g.image_y[i]) * h) * scale;
       strip_of[g.id[i]] = grid.index(g.y[i]);
     }
     measurement.add_msd(k, y_unwrapped, strip_of);

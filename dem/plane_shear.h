@@ -68,6 +68,7 @@ class PlaneShear {
   std::vector<std::string> warnings_;
   // where the run is (checkpointed with the rest)
   std::int64_t warm_done_ = 0, meas_done_ = 0;
+  double msd_reference_height_ = 0;  ///< MSD frame: cell height at the start of the measurement
   std::optional<FlowMeasurement> measurement_;
   std::map<std::string, std::vector<double>> series_;
   double height_sum_ = 0;

@@ -203,7 +203,7 @@ void WalledFlow::state(A& a) {
   engine_.state(a);
   a.io(warm_done_), a.io(meas_done_), a.io(strips_), a.io(series_), a.io(separation_sum_),
       a.io(samples_);
-  a.io(elapsed_before_);
+  a.io(elapsed_before_), a.io(msd_reference_separation_);
   archive_measurement(a, measurement_);
   a.tag("walled_flow_end");
 }
@@ -243,6 +243,8 @@ RunData WalledFlow::run(const ProgressCallback& progress, const CheckpointHook& 
   const bool poiseuille = scene_.geometry == Geometry::poiseuille;
   std::vector<double> y_frame(flowing_);
   std::vector<int> strip_of(flowing_);
+  if (meas_done_ == 0) msd_reference_separation_ = separation();
+  const bool breathing = scene_.measure.msd_frame == "breathing";
   auto msd_events = [&](std::int64_t k) {
     if (!measurement.msd_due(k)) return;
     const Grains& g = engine_.grains;
@@ -254,9 +256,12 @@ RunData WalledFlow::run(const ProgressCallback& progress, const CheckpointHook& 
       for (std::size_t i = 0; i < flowing_; ++i) origin += g.y[i];
       origin /= double(flowing_);
     }
+    // the affine breathing of the packing between the walls (the pressure-controlled wall moving)
+    // is taken out: distances from the origin scaled by a fixed over the current separation
+    const double scale = breathing ? msd_reference_separation_ / separation() : 1.0;
     const StripGrid grid{bottom_.line, w, strips, false};
     for (std::size_t i = 0; i < flowing_; ++i) {
-      y_frame[g.id[i]] = g.y[i] - origin;
+      y_frame[g.id[i]] = (g.y[i] - origin) * scale;
       strip_of[g.id[i]] = grid.index(g.y[i]);
     }
     measurement.add_msd(k, y_frame, strip_of);

@@ -86,6 +86,7 @@ class WalledFlow {
   std::vector<std::string> warnings_;
   // where the run is (checkpointed with the rest)
   std::int64_t warm_done_ = 0, meas_done_ = 0;
+  double msd_reference_separation_ = 0;  ///< MSD frame: wall separation at the start of the measurement
   std::optional<FlowMeasurement> measurement_;
   int strips_ = 0;
   std::map<std::string, std::vector<double>> series_;

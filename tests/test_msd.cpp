@@ -88,6 +88,14 @@ TEST_CASE("ballistic then diffusive motion gives D and no caging", "[msd]") {
   CHECK(fit.diffusive);
   CHECK(fit.value == Approx(D).epsilon(0.05));
   CHECK_FALSE(fit.caged);
+  // onset of diffusion: alpha = t (1 - e^(-t/tau)) / (t - tau (1 - e^(-t/tau))) is within 0.1 of 1
+  // from t = 11 tau on (5.5 here); the lags are log-spaced, 40 over 5 decades
+  INFO("onset " << fit.onset_time << " trusted until " << fit.trusted_until);
+  CHECK(fit.onset_time > 4.0);
+  CHECK(fit.onset_time < 8.0);
+  CHECK(fit.trusted_until > 3 * fit.onset_time);
+  for (std::size_t k = 0; k < fit.alpha.size(); ++k)
+    if (fit.alpha_err[k] > 0) CHECK(fit.alpha_err[k] < 0.5);
 }
 
 TEST_CASE("caged then diffusive motion is flagged as caged and gives D", "[msd]") {
@@ -108,6 +116,12 @@ TEST_CASE("caged then diffusive motion is flagged as caged and gives D", "[msd]"
   });
   CHECK(fit.caged);
   CHECK(fit.alpha_min < 0.5);
+  CHECK(fit.alpha_min_err > 0);
+  CHECK(fit.alpha_min + 2 * fit.alpha_min_err < 0.5);  // significantly sub-diffusive
+  // the dip lies on the plateau (between the rattling time 0.05 and the hopping time 1/nu = 50)
+  CHECK(fit.alpha_min_time > 0.1);
+  CHECK(fit.alpha_min_time < 50);
+  CHECK(fit.onset_time > fit.alpha_min_time);
   CHECK(fit.diffusive);
   CHECK(fit.value == Approx(D).epsilon(0.05));
 }
