@@ -57,7 +57,8 @@ add_library(nlgran_dem
   dem/rough_wall.cpp
   dem/cage_tracker.cpp
   dem/walled_flow.cpp
-  dem/feasibility.cpp)
+  dem/feasibility.cpp
+  dem/steadiness.cpp)
 target_include_directories(nlgran_dem PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(nlgran_dem PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen)
 

@@ -192,8 +192,19 @@ ReportOutput write_report(const std::string& dir, const compare::CompareResult& 
   j.begin_object("checks");
   for (const auto& [k, v] : r.checks.values) j.value(k, v);
   j.end_object();
+  j.begin_object("steadiness");
+  j.flag("steady", run.data.steady);
+  for (const auto& [name, tr] : run.data.steadiness) {
+    j.begin_object(name);
+    j.value("mean", tr.mean).value("change", tr.change).value("change_err", tr.change_err);
+    j.flag("steady", tr.steady);
+    j.end_object();
+  }
+  j.end_object();
   j.begin_object("parameters");
+  j.value("local_law", scene.model.local_law);
   j.value("mu_s", scene.model.mu_s).value("b", scene.model.b).value("A", scene.model.A);
+  j.value("mu_2", scene.model.mu_2).value("I_0", scene.model.I_0);
   j.value("scaling_A", scene.model.scaling_A).value("scaling_B", scene.model.scaling_B);
   j.value("diffusivity_coefficient", scene.model.diffusivity_coefficient).value("wall_margin", r.options.wall_margin);
   j.end_object();
@@ -208,6 +219,16 @@ ReportOutput write_report(const std::string& dir, const compare::CompareResult& 
      << " t_i simulated (" << fmt(r.dem.measured_time, "%.0f") << " t_i measured) in " << fmt(r.dem.wall_seconds, "%.1f")
      << " s. DEM statistical error (median over strips): I " << fmt(100 * r.dem.I_rel_err, "%.1f") << "%, D "
      << fmt(100 * r.dem.D_rel_err, "%.1f") << "%.\n\n";
+  if (!run.data.steadiness.empty()) {
+    md << (run.data.steady ? "Steady: every series below changed by less than 4 errors over the measurement.\n\n"
+                           : "**Not steady**: a series changed by more than 4 errors over the measurement (scores of "
+                             "an unsteady run compare the models with a transient).\n\n");
+    md << "| series | mean | change over the measurement | error | steady |\n|---|---|---|---|---|\n";
+    for (const auto& [name, tr] : run.data.steadiness)
+      md << "| " << name << " | " << fmt(tr.mean) << " | " << fmt(tr.change, "%.3g") << " | " << fmt(tr.change_err, "%.2g")
+         << " | " << (tr.steady ? "yes" : "**no**") << " |\n";
+    md << "\n";
+  }
   md << "Scores: RMS of log10(model / DEM) over the strips more than " << r.options.wall_margin
      << " d from the walls, weighted by the DEM error bars; below / above yield by the DEM mu against mu_s = "
      << scene.model.mu_s << ".\n\n";

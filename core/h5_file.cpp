@@ -273,6 +273,19 @@ double Handle::read_double_attribute(const std::string& name) const {
   return v;
 }
 
+std::vector<std::string> Handle::attribute_names() const {
+  std::vector<std::string> names;
+  hsize_t at = 0;
+  H5Aiterate2(
+      id_, H5_INDEX_NAME, H5_ITER_INC, &at,
+      [](hid_t, const char* name, const H5A_info_t*, void* data) -> herr_t {
+        static_cast<std::vector<std::string>*>(data)->push_back(name);
+        return 0;
+      },
+      &names);
+  return names;
+}
+
 std::vector<std::string> Handle::children() const {
   std::vector<std::string> names;
   H5Literate(

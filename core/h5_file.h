@@ -49,6 +49,7 @@ class Handle {
   std::string read_string_attribute(const std::string& name) const;
   double read_double_attribute(const std::string& name) const;
   bool has_attribute(const std::string& name) const;
+  std::vector<std::string> attribute_names() const;
   std::vector<std::string> children() const;
 
  private:

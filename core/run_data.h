@@ -35,6 +35,13 @@ struct MsdTable {
   std::vector<double> alpha, alpha_err;  ///< local exponent d ln MSD / d ln t and its error, [strip * lags + lag]
 };
 
+/// The drift of a time series over the measurement (dem/steadiness.h).
+struct SeriesTrend {
+  double mean = 0;
+  double change = 0, change_err = 0;  ///< fitted change over the measurement and its error
+  bool steady = true;                 ///< |change| <= 4 errors
+};
+
 struct RunStats {
   std::int64_t steps = 0;
   std::int64_t grains = 0;
@@ -54,6 +61,8 @@ struct RunData {
   std::map<std::string, std::vector<double>> series;    ///< time series, same length, with "t"
   std::map<std::string, double> diffusivity_window;     ///< bulk fit: t_min, t_max
   RunStats stats;
+  std::map<std::string, SeriesTrend> steadiness;  ///< trends of the series that set the flow
+  bool steady = true;                             ///< every one within its errors
   std::vector<std::string> warnings;
   /// Optional (measure.trajectory_every > 0): frames of every flowing grain, by grain id:
   /// t [frame], x and y [frame * grains + id] (x wrapped into [0, L); y from the profile origin).

@@ -68,6 +68,15 @@ void write_run_file(const std::string& path, const Scene& scene, const RunData& 
       for (const auto& [name, v] : data.diffusivity_window) b.attribute("diffusivity_" + name, v);
     }
     {
+      h5::Handle st = f.group("steadiness");
+      st.attribute("steady", std::int64_t(data.steady ? 1 : 0));
+      for (const auto& [name, tr] : data.steadiness) {
+        st.attribute(name + "_mean", tr.mean);
+        st.attribute(name + "_change", tr.change);
+        st.attribute(name + "_change_err", tr.change_err);
+      }
+    }
+    {
       h5::Handle s = f.group("series");
       for (const auto& [name, v] : data.series) s.write(name, v);
     }
@@ -205,6 +214,20 @@ RunFile read_run_file(const std::string& path) {
     if (m.has("alpha")) {
       d.msd.alpha = check.exactly(m, "msd", "alpha", d.msd.value.size(), "MSD values");
       d.msd.alpha_err = check.exactly(m, "msd", "alpha_err", d.msd.value.size(), "MSD values");
+    }
+  }
+  if (f.has("steadiness")) {
+    h5::Handle st = f.open_group("steadiness");
+    d.steady = st.read_double_attribute("steady") != 0;
+    for (const auto& attribute : st.attribute_names()) {
+      if (!ends_with(attribute, "_change")) continue;
+      const std::string n = attribute.substr(0, attribute.size() - 7);
+      SeriesTrend tr;
+      tr.mean = st.read_double_attribute(n + "_mean");
+      tr.change = st.read_double_attribute(n + "_change");
+      tr.change_err = st.read_double_attribute(n + "_change_err");
+      tr.steady = std::fabs(tr.change) <= 4 * tr.change_err;
+      d.steadiness[n] = tr;
     }
   }
   if (f.has("series")) {

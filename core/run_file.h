@@ -8,6 +8,7 @@
 //   /msd         t, value [strip x lag], count, alpha and alpha_err [strip x lag] (local
 //                exponent and its error from the origin groups), bulk_value, bulk_count
 //   /bulk        (PS) scalar datasets <name>, <name>_err; attrs diffusivity_t_min/_t_max
+//   /steadiness  attrs steady, <series>_mean, _change, _change_err (dem/steadiness.h)
 //   /series      t and the time series
 #include <string>
 

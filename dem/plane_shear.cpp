@@ -9,6 +9,7 @@
 #include "dem/flow_measurement.h"
 #include "dem/packing.h"
 #include "dem/run_phase.h"
+#include "dem/steadiness.h"
 
 namespace nlgran::dem {
 
@@ -231,6 +232,9 @@ RunData PlaneShear::run(const ProgressCallback& progress, const CheckpointHook& 
   elapsed_before_ += reporter.elapsed();
   data.stats =
       run_stats(steps_done_, n, 0, engine_.dt, meas_steps, elapsed_before_, engine_.threads());
+  data.steadiness = series_trends(data.series, {"height", "sigma_yy", "mu", "kinetic_energy"});
+  data.steady = steady(data.steadiness);
+  add_steadiness_warnings(data.steadiness, warnings);
   data.warnings = warnings;
   report("done", 1.0, true);
   return data;

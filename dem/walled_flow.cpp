@@ -12,6 +12,7 @@
 #include "dem/restitution.h"
 #include "dem/rough_wall.h"
 #include "dem/run_phase.h"
+#include "dem/steadiness.h"
 
 namespace nlgran::dem {
 
@@ -293,6 +294,9 @@ RunData WalledFlow::run(const ProgressCallback& progress, const CheckpointHook& 
             bottom_.fy != 0 ? std::fabs(bottom_.fx / bottom_.fy) : 0.0);
         series["kinetic_energy"].push_back(engine_.kinetic_energy());
         series["contacts_per_grain"].push_back(2.0 * double(engine_.contacts) / double(flowing_));
+        double vx = 0;
+        for (std::size_t i = 0; i < flowing_; ++i) vx += engine_.grains.vx[i];
+        series["mean_vx"].push_back(vx / double(flowing_));
       }
     }
     msd_events(k);
@@ -318,31 +322,9 @@ RunData WalledFlow::run(const ProgressCallback& progress, const CheckpointHook& 
   std::vector<std::string> warnings = warnings_;
   measurement.finish(data, mean_grid, std::nullopt, false, max_displacement, warnings);
 
-  // steadiness: the walls and the kinetic energy in the first and last quarter of the measurement
-  if (data.series["t"].size() >= 8) {
-    auto quarter_mean = [&](const std::vector<double>& v, bool last) {
-      const std::size_t q = v.size() / 4;
-      double s = 0;
-      for (std::size_t i = 0; i < q; ++i) s += v[last ? v.size() - 1 - i : i];
-      return s / double(q);
-    };
-    const double ds = quarter_mean(data.series["separation"], true) -
-                      quarter_mean(data.series["separation"], false);
-    if (std::fabs(ds) > 0.25) {
-      std::ostringstream o;
-      o << "not steady: the wall separation changed by " << ds
-        << " d between the first and last quarter";
-      warnings.push_back(o.str());
-    }
-    const double e0 = quarter_mean(data.series["kinetic_energy"], false),
-                 e1 = quarter_mean(data.series["kinetic_energy"], true);
-    if (e0 > 0 && (e1 / e0 > 1.3 || e1 / e0 < 1 / 1.3)) {
-      std::ostringstream o;
-      o << "not steady: the kinetic energy changed by " << 100 * (e1 / e0 - 1)
-        << "% between the first and last quarter";
-      warnings.push_back(o.str());
-    }
-  }
+  data.steadiness = series_trends(data.series, {"separation", "top_wall_stress_ratio", "kinetic_energy", "mean_vx"});
+  data.steady = steady(data.steadiness);
+  add_steadiness_warnings(data.steadiness, warnings);
 
   elapsed_before_ += reporter.elapsed();
   data.stats = run_stats(steps_done_, flowing_, n_all - flowing_, engine_.dt, meas_steps,
