@@ -58,9 +58,7 @@ DiffusivityFit fit_diffusivity(const std::vector<double>& t, const std::vector<d
       const double mean = s / count;
       fit.alpha_err[k] = std::sqrt(std::max(0.0, ss / count - mean * mean) * count / (count - 1) / count);
     }
-    if (trusted == n && std::isfinite(alpha[k]) && std::isfinite(fit.alpha_err[k]) &&
-        fit.alpha_err[k] > c.alpha_error_limit)
-      trusted = k;
+    if (trusted == n && t[k] > c.max_trusted_lag) trusted = k;
   }
   if (trusted < 3) trusted = std::min<std::size_t>(n, 3);
   fit.trusted_until = t[trusted - 1];

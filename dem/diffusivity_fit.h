@@ -8,9 +8,10 @@
 // the intercept absorbs a ballistic or caged offset. Error: the same fit repeated on each group
 // of origins, err = std / sqrt(groups).
 // Statistics: alpha(t) of every group of origins (groups are contiguous stretches of the run)
-// gives alpha's error, std / sqrt(groups); the curve is trusted up to the last lag before that
-// error first exceeds alpha_error_limit (at long lags few independent intervals remain and alpha
-// wanders). The diffusive window, the onset and the caging only use trusted lags.
+// gives alpha's error, std / sqrt(groups). The curve is trusted up to max_trusted_lag (a tenth of
+// the measurement: at longer lags fewer than ten independent intervals remain and alpha wanders;
+// the error itself is no end criterion, since creep is intermittent and its groups differ at
+// every lag). The diffusive window, the onset and the caging only use trusted lags.
 // Onset of diffusion: the earliest lag from which |alpha - 1| <= onset_tolerance at every later
 // trusted lag (NaN if the last trusted lag is not diffusive); stored as a time and a strain.
 // Caging: alpha_min = the smallest alpha between the end of the ballistic regime (first lag with
@@ -29,7 +30,7 @@ struct DiffusivityCriteria {
   double slope_tolerance = 0.25;
   double caging_alpha = 0.5;
   double onset_tolerance = 0.1;
-  double alpha_error_limit = 0.1;
+  double max_trusted_lag = std::numeric_limits<double>::infinity();  ///< t_i
   double cage_msd_limit = 0.25;
 };
 

@@ -34,7 +34,9 @@ DiffusivityFit record_and_fit(int grains, std::int64_t steps, double dt, double 
   std::vector<std::vector<double>> groups;
   for (int g = 0; g < rec.groups(); ++g) groups.push_back(rec.group_curve(g, 0));
   if (alpha) *alpha = local_exponent(t.t, curve);
-  return fit_diffusivity(t.t, curve, groups, DiffusivityCriteria{});
+  DiffusivityCriteria c;
+  c.max_trusted_lag = 0.1 * double(steps) * dt;  // as the measurement trusts its curves
+  return fit_diffusivity(t.t, curve, groups, c);
 }
 }  // namespace
 
@@ -93,7 +95,7 @@ TEST_CASE("ballistic then diffusive motion gives D and no caging", "[msd]") {
   INFO("onset " << fit.onset_time << " trusted until " << fit.trusted_until);
   CHECK(fit.onset_time > 4.0);
   CHECK(fit.onset_time < 8.0);
-  CHECK(fit.trusted_until > 3 * fit.onset_time);
+  CHECK(fit.trusted_until > 2 * fit.onset_time);  // a tenth of the 200 t_i measurement
   for (std::size_t k = 0; k < fit.alpha.size(); ++k)
     if (fit.alpha_err[k] > 0) CHECK(fit.alpha_err[k] < 0.5);
 }
