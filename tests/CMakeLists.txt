@@ -54,3 +54,9 @@ add_test(NAME cli_faults COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_faults.sh $<TAR
 add_test(NAME fuzz COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fuzz.py $<TARGET_FILE:nlgran>
          ${PROJECT_SOURCE_DIR}/scenes/quick)
 set_tests_properties(fuzz PROPERTIES TIMEOUT 900)
+
+# The MSD measurements across runs of one flow (caging verdicts, onset, D/(dv d)): ctest -L validation
+add_test(NAME validation_caging
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/validation/caging.sh $<TARGET_FILE:nlgran>
+                 ${PROJECT_SOURCE_DIR}/scenes/validation ${CMAKE_BINARY_DIR}/validation/caging)
+set_tests_properties(validation_caging PROPERTIES LABELS validation TIMEOUT 7200)
