@@ -58,14 +58,16 @@ DiffusivityFit fit_diffusivity(const std::vector<double>& t, const std::vector<d
       const double mean = s / count;
       fit.alpha_err[k] = std::sqrt(std::max(0.0, ss / count - mean * mean) * count / (count - 1) / count);
     }
-    if (trusted == n && t[k] > c.max_trusted_lag) trusted = k;
+    if (trusted == n && (t[k] > c.max_trusted_lag || (usable(m[k]) && std::sqrt(m[k]) > c.max_displacement)))
+      trusted = k;
   }
   if (trusted < 3) trusted = std::min<std::size_t>(n, 3);
   fit.trusted_until = t[trusted - 1];
   // onset of diffusion: from here on every trusted lag has |alpha - 1| <= onset_tolerance
   std::size_t onset = trusted;
   for (std::size_t k = trusted; k-- > 0;) {
-    if (!(std::isfinite(alpha[k]) && std::fabs(alpha[k] - 1) <= c.onset_tolerance)) break;
+    const double err = std::isfinite(fit.alpha_err[k]) ? fit.alpha_err[k] : 0.0;
+    if (!(std::isfinite(alpha[k]) && std::fabs(alpha[k] - 1) <= c.onset_tolerance + 2 * err)) break;
     onset = k;
   }
   if (onset < trusted) fit.onset_time = t[onset];

@@ -11,9 +11,11 @@
 // gives alpha's error, std / sqrt(groups). The curve is trusted up to max_trusted_lag (a tenth of
 // the measurement: at longer lags fewer than ten independent intervals remain and alpha wanders;
 // the error itself is no end criterion, since creep is intermittent and its groups differ at
-// every lag). The diffusive window, the onset and the caging only use trusted lags.
-// Onset of diffusion: the earliest lag from which |alpha - 1| <= onset_tolerance at every later
-// trusted lag (NaN if the last trusted lag is not diffusive); stored as a time and a strain.
+// every lag) and while sqrt(Delta^2) <= max_displacement (beyond, a wall confines the grains and
+// Delta^2 saturates). The diffusive window, the onset and the caging only use trusted lags.
+// Onset of diffusion: the earliest lag from which alpha is within onset_tolerance of 1, within
+// its errors (|alpha - 1| <= onset_tolerance + 2 err), at every later trusted lag (NaN if the last
+// trusted lag is not diffusive); stored as a time and a strain.
 // Caging: alpha_min = the smallest alpha between the end of the ballistic regime (first lag with
 // alpha < 1.5) and the onset (or the last trusted lag); caged when alpha_min is significantly
 // below caging_alpha (alpha_min + 2 err < caging_alpha) while the grains are still inside a cage
