@@ -78,12 +78,32 @@ DiffusivityFit fit_diffusivity(const std::vector<double>& t, const std::vector<d
       start = k;
       break;
     }
+  // the exponent over a decade of lags centred at k, and its error from the groups
+  auto decade_exponent = [&](const std::vector<double>& curve, std::size_t k) {
+    std::size_t l = k, r = k;
+    while (l > 0 && t[l - 1] >= t[k] / std::sqrt(10.0)) --l;
+    while (r + 1 < trusted && t[r + 1] <= t[k] * std::sqrt(10.0)) ++r;
+    if (r == l || !usable(curve[l]) || !usable(curve[r])) return nan;
+    return std::log(curve[r] / curve[l]) / std::log(t[r] / t[l]);
+  };
   fit.alpha_min = 1;
   std::size_t dip = n;
-  for (std::size_t k = start; k < std::min(onset, trusted); ++k)
-    if (std::isfinite(alpha[k]) && alpha[k] < fit.alpha_min) fit.alpha_min = alpha[k], dip = k;
+  for (std::size_t k = start; k < std::min(onset, trusted); ++k) {
+    const double a = decade_exponent(m, k);
+    if (std::isfinite(a) && a < fit.alpha_min) fit.alpha_min = a, dip = k;
+  }
   if (dip < n) {
-    fit.alpha_min_err = std::isfinite(fit.alpha_err[dip]) ? fit.alpha_err[dip] : 0.0;
+    double s = 0, ss = 0;
+    int count = 0;
+    for (const auto& g : groups) {
+      const double a = decade_exponent(g, dip);
+      if (std::isfinite(a)) s += a, ss += a * a, ++count;
+    }
+    fit.alpha_min_err = 0;
+    if (count >= 2) {
+      const double mean = s / count;
+      fit.alpha_min_err = std::sqrt(std::max(0.0, ss / count - mean * mean) / (count - 1));
+    }
     fit.alpha_min_time = t[dip];
     fit.caged = fit.alpha_min + 2 * fit.alpha_min_err < c.caging_alpha && usable(m[dip]) && m[dip] < c.cage_msd_limit;
   }

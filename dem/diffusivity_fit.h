@@ -16,10 +16,13 @@
 // Onset of diffusion: the earliest lag from which alpha is within onset_tolerance of 1, within
 // its errors (|alpha - 1| <= onset_tolerance + 2 err), at every later trusted lag (NaN if the last
 // trusted lag is not diffusive); stored as a time and a strain.
-// Caging: alpha_min = the smallest alpha between the end of the ballistic regime (first lag with
-// alpha < 1.5) and the onset (or the last trusted lag); caged when alpha_min is significantly
-// below caging_alpha (alpha_min + 2 err < caging_alpha) while the grains are still inside a cage
-// (Delta^2 < cage_msd_limit d^2 there): a sub-diffusive dip, not only a slow approach to alpha = 1.
+// Caging: alpha_min = the smallest exponent over a decade of lags, ln(Delta^2(t sqrt10) /
+// Delta^2(t / sqrt10)) / ln 10, centred between the end of the ballistic regime (first lag with
+// alpha < 1.5) and the onset (or the last trusted lag), with its error from the groups; caged
+// when alpha_min is significantly below caging_alpha (alpha_min + 2 err < caging_alpha) while the
+// grains are still inside a cage (Delta^2 < cage_msd_limit d^2 there): a plateau, not a slow
+// approach to alpha = 1. (The local alpha of neighbouring lags is too noisy for a minimum: the
+// smallest of ten values of error 0.15 lies ~0.2 below the truth.)
 #include <limits>
 #include <vector>
 
