@@ -25,8 +25,10 @@ scene psg-L40-T10000 40 10000 breathing
 cp "$scenes/pf-H40-G0.036.toml" "$out/pf-H40.toml"
 printf '%s\n' psg-L20-T3000 psg-L20-T3000-lab psg-L40-T3000 psg-L20-T10000 psg-L40-T10000 pf-H40 |
   xargs -P 2 -I{} sh -c "[ -s '$out/{}.h5' ] || '$nlgran' run '$out/{}.toml' -o '$out/{}.h5' --quiet --threads 1"
-/usr/bin/python3 "$here/plot_msd_frames.py" "$out/psg-L20-T3000-lab.h5" "$out/psg-L20-T3000.h5" "$mu_s" \
-  "$out/msd-frames.png" "PSG H = 30, L = 20, 3000 t_i"
+/usr/bin/python3 "$here/plot_msd_frames.py" "$out/psg-L20-T3000-lab.h5" "lab frame" "$out/psg-L20-T3000.h5" \
+  "breathing frame" "$mu_s" "$out/msd-frames.png" "PSG H = 30, L = 20, 3000 t_i"
+/usr/bin/python3 "$here/plot_msd_frames.py" "$out/psg-L40-T10000.h5" "PSG H = 30 (L = 40, 10000 t_i)" \
+  "$out/pf-H40.h5" "PF H = 40 (10000 t_i)" "$mu_s" "$out/msd-flows.png" "breathing frame"
 /usr/bin/python3 "$here/measurements_report.py" "$mu_s" "$out/measurements.json" \
   "PSG H=30:L20 T3000:$out/psg-L20-T3000.h5" "PSG H=30:L20 T3000 lab frame:$out/psg-L20-T3000-lab.h5" \
   "PSG H=30:L40 T3000:$out/psg-L40-T3000.h5" "PSG H=30:L20 T10000:$out/psg-L20-T10000.h5" \

@@ -1,9 +1,9 @@
 #!/usr/bin/python3
-"""MSD curves of one walled flow measured in the lab frame and in the frame of the packing's
-affine breathing, as the study draws them (Delta^2/d^2 against t/t_i, coloured by mu, grey below
-yield), with their local exponents alpha(t) underneath.
+"""MSD curves of two runs side by side (a flow in the lab and the breathing frames, or two flows),
+as the study draws them (Delta^2/d^2 against t/t_i, coloured by mu, grey below yield), with their
+local exponents alpha(t) underneath.
 
-usage: plot_msd_frames.py LAB.h5 BREATHING.h5 MU_S OUT.png [TITLE]
+usage: plot_msd_frames.py RUN1.h5 LABEL1 RUN2.h5 LABEL2 MU_S OUT.png [TITLE]
 """
 import sys
 
@@ -14,12 +14,13 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-lab_path, breathing_path, mu_s, out = sys.argv[1], sys.argv[2], float(sys.argv[3]), sys.argv[4]
-title = sys.argv[5] if len(sys.argv) > 5 else ""
+path1, label1, path2, label2 = sys.argv[1:5]
+mu_s, out = float(sys.argv[5]), sys.argv[6]
+title = sys.argv[7] if len(sys.argv) > 7 else ""
 
 fig, axes = plt.subplots(2, 2, figsize=(10, 7.5), sharex=True, gridspec_kw={"height_ratios": [3, 2]})
 cmap = plt.get_cmap("viridis")
-for col, (path, frame) in enumerate([(lab_path, "lab frame"), (breathing_path, "breathing frame")]):
+for col, (path, frame) in enumerate([(path1, label1), (path2, label2)]):
     with h5py.File(path, "r") as f:
         t = f["msd/t"][()]
         value = f["msd/value"][()]
