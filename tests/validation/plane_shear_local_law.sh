@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Validation (ctest -L validation): the PS series of issue 2 (P_w/E = 1e-3, H = L = 40,
-# I = 0.005 ... 0.2). Each run must reproduce the imposed I within 2% and <sigma_yy> = P_w within
-# 1%; then mu(I) is fitted by mu_s + b I (nlgran fit-local). About 8 minutes (470 s on one core).
+# Validation (ctest -L validation): the PS series (P_w/E = 1e-3, H = L = 40, I = 0.001 ... 0.2,
+# 20 strains each). Each run must reproduce the imposed I within 2% and <sigma_yy> = P_w within
+# 1%; then mu(I) is fitted (nlgran fit-local) over the whole range by both laws, and by the linear
+# law at I <= 0.02 (near yield). About 28 minutes on one core (the two lowest I take 20 of them).
 set -eu
 nlgran=$1
 scenes=$2
@@ -30,4 +31,5 @@ sys.exit(0 if ok_I and ok_s else 1)
 PY
 done
 "$nlgran" fit-local "${runs[@]}" -o "$out/fit-local.json"
+"$nlgran" fit-local "${runs[@]}" --i-max 0.02 -o "$out/fit-local-low-I.json"
 exit $fail
