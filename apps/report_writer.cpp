@@ -247,8 +247,12 @@ ReportOutput write_report(const std::string& dir, const compare::CompareResult& 
                          {"A_s (scaling)", &r.scaling.A_s}, {"B_s (scaling)", &r.scaling.B_s}})
     md << "| " << name << " | " << fmt(f->value) << " | " << fmt(f->err, "%.2g") << " | "
        << fmt(f->chi2_per_dof, "%.2f") << " | " << f->points << " | " << f->status << " |\n";
-  md << "\nmu_s and b: from plane-shear runs with `nlgran fit-local` (this scene uses mu_s = " << scene.model.mu_s
-     << ", b = " << scene.model.b << ").\n\n## The study's checks\n\n| check | value |\n|---|---|\n";
+  md << "\nThe local law: from plane-shear runs with `nlgran fit-local` (this scene uses "
+     << (scene.model.local_law == "jop"
+             ? "the law of Jop et al., mu_s = " + fmt(scene.model.mu_s) + ", mu_2 = " + fmt(scene.model.mu_2) +
+                   ", I_0 = " + fmt(scene.model.I_0)
+             : "mu = mu_s + b I, mu_s = " + fmt(scene.model.mu_s) + ", b = " + fmt(scene.model.b))
+     << ").\n\n## The study's checks\n\n| check | value |\n|---|---|\n";
   for (const auto& [k, v] : r.checks.values) md << "| " << k << " | " << fmt(v) << " |\n";
   md << "\n## Plots\n\n";
   for (const char* name : {"profiles_I", "profiles_D", "profiles_mu", "msd", "collapse", "error_vs_runtime"})

@@ -4,5 +4,5 @@ set logscale xy
 set xlabel 't / t_i'
 set ylabel 'MSD of y / d^2'
 set cblabel 'mu of the strip'
-set palette defined (0 'gray30', 0.273 'gray80', 0.274 'green', 0.6 'blue')
+set palette defined (0 'gray30', 0.2641 'gray80', 0.2651 'green', 0.6 'blue')
 plot 'msd.dat' using 1:2:3 with lines lc palette lw 1.5 notitle
