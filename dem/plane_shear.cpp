@@ -255,17 +255,9 @@ void PlaneShear::load(StateReader& r) {
   require_state(engine_.dt == dt, "its time step differs from the scene's");
   engine_.check_state();
   const std::size_t n = engine_.grains.size();
-  const double expected = scene_.box.packing_fraction * scene_.box.length * scene_.box.height /
-                          units::mean_disk_area(scene_.grains.polydispersity);
-  require_state(double(n) > 0.5 * expected && double(n) < 1.5 * expected + 10,
-                "its grain count does not fit the scene");
-  const std::int64_t warm_steps = std::llround(scene_.run.warmup / engine_.dt);
+  check_run_counters(scene_, engine_.dt, n, steps_done_, warm_done_, meas_done_, measurement_.has_value());
   const std::int64_t meas_steps =
       std::max<std::int64_t>(1, std::llround(scene_.run.duration / engine_.dt));
-  require_state(warm_done_ >= 0 && warm_done_ <= warm_steps && meas_done_ >= 0 &&
-                    meas_done_ <= meas_steps && steps_done_ >= warm_done_ + meas_done_,
-                "its step counters do not fit the scene");
-  require_state(!measurement_ || warm_done_ == warm_steps, "it measures before the warm-up ended");
   const int strips = std::max(1, int(std::lround(scene_.box.height / scene_.measure.bin_width)));
   if (measurement_)
     measurement_->check_state(measurement_plan(scene_, strips, meas_steps, engine_.dt, kBlocks), n);

@@ -1,7 +1,9 @@
 #pragma once
 // What the drivers (plane_shear, walled_flow) share around their stepping: the progress
 // reporter, the measurement plan from a scene, the checkpoint offer, and the archive of an RNG.
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <random>
 #include <sstream>
@@ -11,6 +13,7 @@
 #include "core/error.h"
 #include "core/scene.h"
 #include "core/state_archive.h"
+#include "core/units.h"
 #include "dem/checkpoint_hook.h"
 #include "dem/flow_measurement.h"
 #include "dem/run_progress.h"
@@ -107,6 +110,22 @@ inline RunStats run_stats(std::int64_t steps, std::size_t grains, std::size_t wa
   r.threads = threads;
   r.particle_steps_per_second = wall_seconds > 0 ? double(grains + wall_grains) * double(steps) / wall_seconds : 0;
   return r;
+}
+
+/// After loading a checkpoint: the grain count and the phase counters fit the scene (`grains`
+/// flowing grains; warm-up and measurement steps done; whether a measurement exists).
+inline void check_run_counters(const Scene& scene, double dt, std::size_t grains, std::int64_t steps_done,
+                               std::int64_t warm_done, std::int64_t meas_done, bool measuring) {
+  const double expected = scene.box.packing_fraction * scene.box.length * scene.box.height /
+                          units::mean_disk_area(scene.grains.polydispersity);
+  require_state(double(grains) > 0.5 * expected && double(grains) < 1.5 * expected + 10,
+                "its grain count does not fit the scene");
+  const std::int64_t warm_steps = std::llround(scene.run.warmup / dt);
+  const std::int64_t meas_steps = std::max<std::int64_t>(1, std::llround(scene.run.duration / dt));
+  require_state(warm_done >= 0 && warm_done <= warm_steps && meas_done >= 0 && meas_done <= meas_steps &&
+                    steps_done >= warm_done + meas_done,
+                "its step counters do not fit the scene");
+  require_state(!measuring || warm_done == warm_steps, "it measures before the warm-up ended");
 }
 
 /// An RNG in an archive (as its standard text form).

@@ -352,17 +352,9 @@ void WalledFlow::load(StateReader& r) {
   require_state(flowing_ > 0 && flowing_ == engine_.mobile_count && bottom_.first == flowing_ &&
                     top_.first == bottom_.first + bottom_.count && top_.first + top_.count == n,
                 "its walls do not match the grains");
-  const double expected = scene_.box.packing_fraction * scene_.box.length * scene_.box.height /
-                          units::mean_disk_area(scene_.grains.polydispersity);
-  require_state(double(flowing_) > 0.5 * expected && double(flowing_) < 1.5 * expected + 10,
-                "its grain count does not fit the scene");
-  const std::int64_t warm_steps = std::llround(scene_.run.warmup / engine_.dt);
+  check_run_counters(scene_, engine_.dt, flowing_, steps_done_, warm_done_, meas_done_, measurement_.has_value());
   const std::int64_t meas_steps =
       std::max<std::int64_t>(1, std::llround(scene_.run.duration / engine_.dt));
-  require_state(warm_done_ >= 0 && warm_done_ <= warm_steps && meas_done_ >= 0 &&
-                    meas_done_ <= meas_steps && steps_done_ >= warm_done_ + meas_done_,
-                "its step counters do not fit the scene");
-  require_state(!measurement_ || warm_done_ == warm_steps, "it measures before the warm-up ended");
   require_state(
       strips_ >= 0 && double(strips_) <= 4 * scene_.box.height / scene_.measure.bin_width + 4,
       "its strip count does not fit the scene");
