@@ -1,12 +1,9 @@
 // nlgran fit-local RUN.h5... [-o FIT.json] [--i-max I]: the local law from PS runs, linear
 // (mu_s + b I) and concave (Jop et al.), with a [model] table for scenes.
-#include <sys/stat.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
-#include <utility>
 
 #include "apps/commands.h"
 #include "core/atomic_file.h"
@@ -33,15 +30,11 @@ std::string fixed4(double v) {
 int fit_local_command(const FitOptions& o) {
   if (!o.output.empty()) check_output_path(o.output, "fit", OutputKind::file, o.runs);
   std::vector<dem::LocalLawPoint> points;
-  std::vector<std::pair<dev_t, ino_t>> files;
-  for (const auto& path : o.runs) {
-    struct stat st {};
-    if (::stat(path.c_str(), &st) == 0) {
-      const auto key = std::make_pair(st.st_dev, st.st_ino);
-      if (std::find(files.begin(), files.end(), key) != files.end())
+  for (std::size_t k = 0; k < o.runs.size(); ++k) {
+    const std::string& path = o.runs[k];
+    for (std::size_t before = 0; before < k; ++before)
+      if (same_file(o.runs[before], path))
         throw InputError(path + ": listed twice (one run is one point of the fit)");
-      files.push_back(key);
-    }
     const RunFile run = read_run_file(path);
     if (run.geometry != "plane_shear")
       throw InputError(path + ": geometry '" + run.geometry + "': fit-local takes plane_shear runs");
@@ -80,7 +73,6 @@ int fit_local_command(const FitOptions& o) {
     std::printf("jop     not fitted (needs three different I and a fit that converges)\n");
   // a [model] table for a scene: the law with the smaller chi2/dof, the other one as comments
   std::ostringstream snippet;
-  snippet.precision(4);
   snippet << "[model]\n";
   const std::string lin = "mu_s = " + fixed4(fit.mu_s) + "\nb = " + fixed4(fit.b) + "\n";
   std::string jop_text;

@@ -2,7 +2,6 @@
 // Checkpoints (RUN.h5.checkpoint) every run.checkpoint_every wall-clock seconds and on
 // SIGINT/SIGTERM (then stops with exit code 130); --resume continues from the checkpoint.
 #include <omp.h>
-#include <sys/stat.h>
 
 #include <algorithm>
 #include <atomic>
@@ -19,7 +18,6 @@
 #include "core/error.h"
 #include "core/run_file.h"
 #include "core/scene.h"
-#include "core/units.h"
 #include "dem/feasibility.h"
 #include "dem/plane_shear.h"
 #include "dem/walled_flow.h"
@@ -49,8 +47,7 @@ int run_command(const RunOptions& o) {
   // Default threads: all cores, but one per ~800 grains at most: 2 threads made the demo's 422
   // grains slower (18.3 s against 11.8 s) and PSG H = 30 (1232 grains) faster (3.9e7 against
   // 2.9e7 grain-steps/s).
-  const double grains_expected = scene.box.packing_fraction * scene.box.length * scene.box.height /
-                                 units::mean_disk_area(scene.grains.polydispersity);
+  const double grains_expected = expected_grain_count(scene);
   int threads = o.threads > 0
                     ? o.threads
                     : std::max(1, std::min(omp_get_max_threads(), int(grains_expected / 800)));
@@ -106,8 +103,7 @@ int run_command(const RunOptions& o) {
         kept = true;
       } catch (const InputError&) {
       }
-      struct stat st {};
-      const bool old = !kept && ::stat(checkpoint.c_str(), &st) == 0;
+      const bool old = !kept && path_exists(checkpoint);
       throw InputError(std::string(e.what()) +
                        (kept ? "; the finished simulation is in " + checkpoint +
                                    ": free space and write it with: " + resume_hint
@@ -126,8 +122,7 @@ int run_command(const RunOptions& o) {
     }
   } catch (const RunStopped& e) {
     line.finish();
-    struct stat st {};
-    if (::stat(checkpoint.c_str(), &st) == 0)
+    if (path_exists(checkpoint))
       std::fprintf(stderr, "nlgran: %s; checkpoint %s; continue with: %s\n", e.what(),
                    checkpoint.c_str(), resume_hint.c_str());
     else

@@ -62,6 +62,19 @@ void write_atomically(const std::string& path, const std::string& what, Write&& 
   }
 }
 
+/// Does `path` exist (any kind of file)?
+inline bool path_exists(const std::string& path) {
+  struct stat st {};
+  return ::stat(path.c_str(), &st) == 0;
+}
+
+/// Are `a` and `b` the same file (the same device and inode; false if either does not exist)?
+inline bool same_file(const std::string& a, const std::string& b) {
+  struct stat sa {}, sb {};
+  return ::stat(a.c_str(), &sa) == 0 && ::stat(b.c_str(), &sb) == 0 && sa.st_dev == sb.st_dev &&
+         sa.st_ino == sb.st_ino;
+}
+
 enum class OutputKind { file, directory };
 
 /// Refuse, before any work, an output path that cannot or must not be written: empty, an
@@ -82,12 +95,9 @@ inline void check_output_path(const std::string& path, const std::string& what, 
           path +
           ": is not a regular file (a device, pipe or socket): refusing to replace it with the " +
           what);
-    for (const auto& in : inputs) {
-      struct stat st {};
-      if (::stat(in.c_str(), &st) == 0 && st.st_dev == out.st_dev && st.st_ino == out.st_ino)
-        throw InputError(path + ": is also an input (" + in +
-                         "): refusing to overwrite it with the " + what);
-    }
+    for (const auto& in : inputs)
+      if (same_file(in, path))
+        throw InputError(path + ": is also an input (" + in + "): refusing to overwrite it with the " + what);
   }
   const std::size_t slash = path.find_last_of('/');
   const std::string parent = slash == std::string::npos ? "."

@@ -79,29 +79,29 @@ PredictionFile read_prediction_file(const std::string& path) {
     h5::Handle g = all.open_group(name);
     ModelPrediction m;
     m.model = name;
-    for (auto [key, vec] : {std::pair{"y", &m.y},
-                            {"mu", &m.mu},
+    // every profile has one value per node of y; fluidity and diffusivity_dv are optional
+    auto read_nodes = [&](const char* key, std::vector<double>& vec, bool required) {
+      if (!g.has(key)) {
+        if (required) throw InputError(path + ": missing dataset /models/" + name + "/" + key);
+        return;
+      }
+      vec = g.read_doubles(key);
+      if (vec.size() != m.y.size())
+        throw InputError(path + ": dataset /models/" + name + "/" + key + " has " +
+                         std::to_string(vec.size()) + " values for " + std::to_string(m.y.size()) +
+                         " nodes");
+    };
+    if (!g.has("y")) throw InputError(path + ": missing dataset /models/" + name + "/y");
+    m.y = g.read_doubles("y");
+    for (auto [key, vec] : {std::pair{"mu", &m.mu},
                             {"pressure", &m.pressure},
                             {"shear_rate", &m.shear_rate},
                             {"inertial_number", &m.inertial_number},
                             {"vx", &m.vx},
-                            {"diffusivity", &m.diffusivity}}) {
-      if (!g.has(key)) throw InputError(path + ": missing dataset /models/" + name + "/" + key);
-      *vec = g.read_doubles(key);
-      if (vec->size() != m.y.size())
-        throw InputError(path + ": dataset /models/" + name + "/" + key + " has " +
-                         std::to_string(vec->size()) + " values for " + std::to_string(m.y.size()) +
-                         " nodes");
-    }
-    for (auto [key, vec] :
-         {std::pair{"fluidity", &m.fluidity}, {"diffusivity_dv", &m.diffusivity_dv}}) {
-      if (!g.has(key)) continue;
-      *vec = g.read_doubles(key);
-      if (vec->size() != m.y.size())
-        throw InputError(path + ": dataset /models/" + name + "/" + key + " has " +
-                         std::to_string(vec->size()) + " values for " + std::to_string(m.y.size()) +
-                         " nodes");
-    }
+                            {"diffusivity", &m.diffusivity}})
+      read_nodes(key, *vec, true);
+    read_nodes("fluidity", m.fluidity, false);
+    read_nodes("diffusivity_dv", m.diffusivity_dv, false);
     m.status = g.read_string_attribute("status");
     m.mode = g.read_string_attribute("mode");
     m.runtime_seconds = g.read_double_attribute("runtime_seconds");

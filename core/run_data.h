@@ -3,6 +3,7 @@
 // Profiles are over strips of width bin_width; y is the strip centre (walled flows: relative to
 // the bottom wall line; PS: in the periodic cell). Every value has an error bar from block
 // averaging and the count of samples behind it.
+#include <cmath>
 #include <cstdint>
 #include <map>
 #include <string>
@@ -37,9 +38,11 @@ struct MsdTable {
 
 /// The drift of a time series over the measurement (dem/steadiness.h).
 struct SeriesTrend {
+  static constexpr double kSteadyErrors = 4.0;  ///< a change within this many errors is steady
   double mean = 0;
   double change = 0, change_err = 0;  ///< fitted change over the measurement and its error
-  bool steady = true;                 ///< |change| <= 4 errors
+  bool steady = true;                 ///< within_errors(), as measured
+  bool within_errors() const { return std::fabs(change) <= kSteadyErrors * change_err; }
 };
 
 struct RunStats {

@@ -226,7 +226,7 @@ RunFile read_run_file(const std::string& path) {
       tr.mean = st.read_double_attribute(n + "_mean");
       tr.change = st.read_double_attribute(n + "_change");
       tr.change_err = st.read_double_attribute(n + "_change_err");
-      tr.steady = std::fabs(tr.change) <= 4 * tr.change_err;
+      tr.steady = tr.within_errors();
       d.steadiness[n] = tr;
     }
   }

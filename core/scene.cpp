@@ -11,6 +11,8 @@
 
 #include <toml++/toml.h>
 
+#include "core/units.h"
+
 #include "core/error.h"
 
 namespace nlgran {
@@ -401,6 +403,10 @@ Scene parse_scene(const std::string& text, const std::string& origin, SceneNeeds
     check.fail(0, "key 'measure.bin_width' = " + std::to_string(scene.measure.bin_width) +
                       " must be at most half of box.height");
   return scene;
+}
+
+double expected_grain_count(const Scene& s) {
+  return s.box.packing_fraction * s.box.length * s.box.height / units::mean_disk_area(s.grains.polydispersity);
 }
 
 Scene read_scene(const std::string& path, SceneNeeds needs) {

@@ -96,6 +96,9 @@ struct SceneNeeds {
 /// types, NaN/inf, out-of-range values, missing required keys and keys the geometry does not use.
 Scene read_scene(const std::string& path, SceneNeeds needs = {});
 
+/// The flowing grains a scene's box holds: box.packing_fraction L H over the mean disk area.
+double expected_grain_count(const Scene& scene);
+
 /// The same from TOML text; `origin` names the text in messages.
 Scene parse_scene(const std::string& toml_text, const std::string& origin, SceneNeeds needs = {});
 

@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "core/error.h"
-#include "core/units.h"
+#include "dem/contact_law.h"
 #include "dem/restitution.h"
 
 namespace nlgran::dem {
@@ -20,10 +20,6 @@ constexpr double kMaxSteps = 1e12;  // far beyond any run that can finish; int64
 constexpr double kEngineBytesPerGrain = 1500;  // measured peak 1380 B/grain (bench_plane_shear)
 constexpr double kMaxCompactionTime = 400;     // t_i, the drivers' cap
 
-double grains_of(const Scene& s) {
-  return s.box.packing_fraction * s.box.length * s.box.height /
-         units::mean_disk_area(s.grains.polydispersity);
-}
 double physical_memory() {
   const long pages = ::sysconf(_SC_PHYS_PAGES), size = ::sysconf(_SC_PAGE_SIZE);
   return pages > 0 && size > 0 ? double(pages) * double(size) : 0.0;
@@ -31,7 +27,7 @@ double physical_memory() {
 }  // namespace
 
 double estimated_run_bytes(const Scene& s) {
-  const double n = grains_of(s);
+  const double n = expected_grain_count(s);
   // MSD: each live origin keeps y and a strip per grain; at most all origins live at once
   const double msd = 12.0 * n * double(s.measure.msd_origins);
   double frames = 0;
@@ -69,15 +65,15 @@ void check_feasible(const Scene& s) {
       refuse(o.str());
     }
   }
-  const double n = grains_of(s);
+  const double n = expected_grain_count(s);
   if (n < 8) {
     o << "box.length x box.height x box.packing_fraction holds about " << n
       << " grains: at least 8 are needed";
     refuse(o.str());
   }
   // steps: compaction (at most 400 t_i), warm-up and measurement over dt
-  const double zeta = damping_ratio_for_restitution(s.grains.restitution);
-  const double dt = s.run.dt_fraction * mean_collision_time(s.grains.stiffness, zeta);
+  const ContactLaw law = ContactLaw::from_material(s.grains);  // as the drivers set dt
+  const double dt = s.run.dt_fraction * mean_collision_time(law.normal_stiffness, law.damping_ratio);
   const double steps = (kMaxCompactionTime + s.run.warmup + s.run.duration) / dt;
   if (!(steps < kMaxSteps)) {
     o << "run.warmup + run.duration over the time step (run.dt_fraction = " << s.run.dt_fraction

@@ -13,7 +13,6 @@
 #include "core/error.h"
 #include "core/scene.h"
 #include "core/state_archive.h"
-#include "core/units.h"
 #include "dem/checkpoint_hook.h"
 #include "dem/flow_measurement.h"
 #include "dem/run_progress.h"
@@ -116,8 +115,7 @@ inline RunStats run_stats(std::int64_t steps, std::size_t grains, std::size_t wa
 /// flowing grains; warm-up and measurement steps done; whether a measurement exists).
 inline void check_run_counters(const Scene& scene, double dt, std::size_t grains, std::int64_t steps_done,
                                std::int64_t warm_done, std::int64_t meas_done, bool measuring) {
-  const double expected = scene.box.packing_fraction * scene.box.length * scene.box.height /
-                          units::mean_disk_area(scene.grains.polydispersity);
+  const double expected = expected_grain_count(scene);
   require_state(double(grains) > 0.5 * expected && double(grains) < 1.5 * expected + 10,
                 "its grain count does not fit the scene");
   const std::int64_t warm_steps = std::llround(scene.run.warmup / dt);

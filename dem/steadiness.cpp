@@ -5,10 +5,6 @@
 
 namespace nlgran::dem {
 
-namespace {
-constexpr double kSignificance = 4.0;  // errors
-}
-
 std::map<std::string, SeriesTrend> series_trends(const std::map<std::string, std::vector<double>>& series,
                                                  const std::vector<std::string>& names, int blocks) {
   std::map<std::string, SeriesTrend> out;
@@ -49,7 +45,7 @@ std::map<std::string, SeriesTrend> series_trends(const std::map<std::string, std
     tr.mean = mv;
     tr.change = slope * span;
     tr.change_err = slope_err * span;
-    tr.steady = std::fabs(tr.change) <= kSignificance * tr.change_err;
+    tr.steady = tr.within_errors();
     out[name] = tr;
   }
   return out;

@@ -165,9 +165,10 @@ TEST_CASE("with the Jop law every model inverts mu(I) in plane shear and keeps g
       INFO(name << " I = " << I << " status " << m.status);
       REQUIRE(m.converged);
       for (double v : m.inertial_number) CHECK(v == Approx(I).epsilon(1e-6));
+      // the fluidity is the local one of the imposed I: g = I sqrt(P) / mu, P = 1
       if (!m.fluidity.empty())
         for (std::size_t k = 0; k < m.fluidity.size(); ++k)
-          CHECK(m.fluidity[k] == Approx(m.shear_rate[k] / m.mu[k]).epsilon(1e-9));
+          CHECK(m.fluidity[k] == Approx(I / m.mu[k]).epsilon(1e-6));
       CHECK(m.text_parameters.at("local_law") == "jop");
     }
   }

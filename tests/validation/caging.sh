@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Validation (ctest -L validation) of the MSD measurements: PSG H = 30 (the study's Fig. 2b flow)
 # at L = 20 and 40 and 3000 and 10000 t_i in the breathing frame, L = 20 / 3000 t_i in the lab
-# frame too, and PF H = 40 (Fig. 2c). About 45 minutes on 2 cores. Writes OUT/measurements.md
+# frame too, and PF H = 40 (Fig. 2c). 19 minutes on 2 cores (measured). Writes OUT/measurements.md
 # and .json (caging verdicts and their agreement between runs, caged fractions, mu_0 from
 # caging, onset strain of diffusion, D/(dv d), steadiness) and the MSD figure of the two frames.
 # Fails when the caged/not-caged verdict of one flow differs between runs in more than 20% of

@@ -2,7 +2,8 @@
 # Validation (ctest -L validation): the PS series (P_w/E = 1e-3, H = L = 40, I = 0.001 ... 0.2,
 # 20 strains each). Each run must reproduce the imposed I within 2% and <sigma_yy> = P_w within
 # 1%; then mu(I) is fitted (nlgran fit-local) over the whole range by both laws, and by the linear
-# law at I <= 0.02 (near yield). About 28 minutes on one core (the two lowest I take 20 of them).
+# law at I <= 0.02 (near yield). About 35 minutes on one core (I = 0.001 about 18 of them, 0.002
+# about 9, measured with the other core busy; the other six 470 s).
 set -eu
 nlgran=$1
 scenes=$2
