@@ -8,6 +8,18 @@ namespace nlgran::dem {
 namespace {
 bool usable(double v) { return std::isfinite(v) && v > 0; }
 
+/// Error of the mean of independent estimates (one per group of origins): std / sqrt(n); NaN
+/// for fewer than two.
+double error_of_mean(const std::vector<double>& v) {
+  if (v.size() < 2) return std::numeric_limits<double>::quiet_NaN();
+  double mean = 0;
+  for (double d : v) mean += d;
+  mean /= double(v.size());
+  double var = 0;
+  for (double d : v) var += (d - mean) * (d - mean);
+  return std::sqrt(var / double(v.size() - 1) / double(v.size()));
+}
+
 /// Weighted fit of m = 2 D t + c over [lo, hi]; returns D (NaN if singular).
 double fit_window(const std::vector<double>& t, const std::vector<double>& m, std::size_t lo,
                   std::size_t hi) {
@@ -49,15 +61,12 @@ DiffusivityFit fit_diffusivity(const std::vector<double>& t, const std::vector<d
   std::vector<std::vector<double>> group_alpha;
   for (const auto& g : groups) group_alpha.push_back(local_exponent(t, g));
   std::size_t trusted = n;  // number of trusted lags
+  std::vector<double> at_lag;
   for (std::size_t k = 0; k < n; ++k) {
-    double s = 0, ss = 0;
-    int count = 0;
+    at_lag.clear();
     for (const auto& a : group_alpha)
-      if (std::isfinite(a[k])) s += a[k], ss += a[k] * a[k], ++count;
-    if (count >= 2) {
-      const double mean = s / count;
-      fit.alpha_err[k] = std::sqrt(std::max(0.0, ss / count - mean * mean) * count / (count - 1) / count);
-    }
+      if (std::isfinite(a[k])) at_lag.push_back(a[k]);
+    fit.alpha_err[k] = error_of_mean(at_lag);
     if (trusted == n && (t[k] > c.max_trusted_lag || (usable(m[k]) && std::sqrt(m[k]) > c.max_displacement)))
       trusted = k;
   }
@@ -93,17 +102,13 @@ DiffusivityFit fit_diffusivity(const std::vector<double>& t, const std::vector<d
     if (std::isfinite(a) && a < fit.alpha_min) fit.alpha_min = a, dip = k;
   }
   if (dip < n) {
-    double s = 0, ss = 0;
-    int count = 0;
+    std::vector<double> per_group;
     for (const auto& g : groups) {
       const double a = decade_exponent(g, dip);
-      if (std::isfinite(a)) s += a, ss += a * a, ++count;
+      if (std::isfinite(a)) per_group.push_back(a);
     }
-    fit.alpha_min_err = 0;
-    if (count >= 2) {
-      const double mean = s / count;
-      fit.alpha_min_err = std::sqrt(std::max(0.0, ss / count - mean * mean) / (count - 1));
-    }
+    const double err = error_of_mean(per_group);
+    fit.alpha_min_err = std::isfinite(err) ? err : 0.0;
     fit.alpha_min_time = t[dip];
     fit.caged = fit.alpha_min + 2 * fit.alpha_min_err < c.caging_alpha && usable(m[dip]) && m[dip] < c.cage_msd_limit;
   }
@@ -146,14 +151,7 @@ DiffusivityFit fit_diffusivity(const std::vector<double>& t, const std::vector<d
     const double d = fit_window(t, g, lo, hi);
     if (std::isfinite(d)) per_group.push_back(d);
   }
-  if (per_group.size() >= 2) {
-    double mean = 0;
-    for (double d : per_group) mean += d;
-    mean /= double(per_group.size());
-    double var = 0;
-    for (double d : per_group) var += (d - mean) * (d - mean);
-    fit.err = std::sqrt(var / double(per_group.size() - 1) / double(per_group.size()));
-  }
+  if (per_group.size() >= 2) fit.err = error_of_mean(per_group);
   return fit;
 }
 

@@ -70,6 +70,8 @@ void FlowMeasurement::finish(RunData& data, const StripGrid& mean_grid, std::opt
   data.msd = msd_.table();
 
   const std::size_t lags = data.msd.t.size();
+  // MSD curves are trusted to a tenth of the measurement (fewer independent intervals beyond)
+  const double max_trusted_lag = 0.1 * double(plan_.steps) * plan_.dt;
   ProfileColumn diff, diffusive, caged, alpha_min, t_min, t_max, onset_time, onset_strain, trusted;
   data.msd.alpha.assign(data.msd.value.size(), std::numeric_limits<double>::quiet_NaN());
   data.msd.alpha_err = data.msd.alpha;
@@ -80,7 +82,7 @@ void FlowMeasurement::finish(RunData& data, const StripGrid& mean_grid, std::opt
     std::vector<std::vector<double>> groups;
     for (int g = 0; g < msd_.groups(); ++g) groups.push_back(msd_.group_curve(g, s));
     DiffusivityCriteria c;
-    c.max_trusted_lag = 0.1 * double(plan_.steps) * plan_.dt;
+    c.max_trusted_lag = max_trusted_lag;
     c.shear_rate = std::fabs(shear_col.value[std::size_t(s)]);
     c.caging_alpha = plan_.caging_alpha;
     if (!max_displacement.empty()) c.max_displacement = max_displacement[std::size_t(s)];
@@ -130,7 +132,7 @@ void FlowMeasurement::finish(RunData& data, const StripGrid& mean_grid, std::opt
   std::vector<std::vector<double>> bulk_groups;
   for (int g = 0; g < msd_.groups(); ++g) bulk_groups.push_back(msd_.group_curve(g, -1));
   DiffusivityCriteria bulk_criteria;
-  bulk_criteria.max_trusted_lag = 0.1 * double(plan_.steps) * plan_.dt;
+  bulk_criteria.max_trusted_lag = max_trusted_lag;
   bulk_criteria.shear_rate = std::fabs(data.bulk["shear_rate"].value);
   bulk_criteria.caging_alpha = plan_.caging_alpha;
   const DiffusivityFit bulk_fit = fit_diffusivity(data.msd.t, data.msd.bulk_value, bulk_groups, bulk_criteria);
