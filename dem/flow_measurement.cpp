@@ -33,8 +33,8 @@ FlowMeasurement::FlowMeasurement(const MeasurementPlan& plan)
 void FlowMeasurement::add_sample(std::int64_t k, const StripGrid& grid, const Grains& grains,
                                  const std::vector<ContactRecord>& contacts, std::size_t counted, double y_origin) {
   const int block = int(std::min<std::int64_t>(plan_.blocks - 1, (k - 1) * plan_.blocks / plan_.steps));
-  profiles_.add_sample(block, grid, grains, contacts, counted);
   const double t = double(k) * plan_.dt;
+  profiles_.add_sample(block, t, grid, grains, contacts, counted);
   if (cage_events_) cages_.sample(t, grid, grains, counted, y_origin);
   if (trajectory_every_ > 0 && (k / sample_every_) % trajectory_every_ == 0) {
     trajectory_t_.push_back(t);

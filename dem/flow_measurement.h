@@ -65,7 +65,7 @@ class FlowMeasurement {
                       plan_.blocks == scene_plan.blocks && plan_.msd_origins == scene_plan.msd_origins,
                   "the measurement plan differs from the scene's");
     require_state(sample_every_ >= 1, "the sampling interval is out of range");
-    profiles_.check_state(plan_.strips, plan_.blocks);
+    profiles_.check_state(plan_.strips, plan_.blocks, grains);
     msd_.check_state(plan_.strips, grains);
     if (cage_events_) cages_.check_state(plan_.strips, grains);
     if (trajectory_every_ > 0) {

@@ -39,11 +39,47 @@ void StripProfiles::Sums::add(const Sums& o) {
 }
 
 StripProfiles::StripProfiles(int strips, int blocks, double length)
-    : strips_(strips), blocks_(blocks), length_(length), sums_(std::size_t(strips) * blocks) {}
+    : strips_(strips),
+      blocks_(blocks),
+      length_(length),
+      sums_(std::size_t(strips) * blocks),
+      transport_(std::size_t(strips) * blocks) {}
 
-void StripProfiles::add_sample(int block, const StripGrid& grid, const Grains& g,
+void StripProfiles::add_transport(int block, double t, const StripGrid& grid, const Grains& g, std::size_t counted) {
+  const std::size_t n = std::min(counted, g.size());
+  const bool first = prev_x_.empty();
+  if (first) prev_x_.assign(n, 0.0), prev_y_.assign(n, 0.0);
+  const double interval = t - prev_t_;
+  if (!first && interval > 0) {
+    std::vector<double> count(std::size_t(strips_), 0.0), sum(std::size_t(strips_), 0.0);
+    const double height = grid.count * grid.width;
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t id = g.id[i];
+      if (id >= n) continue;
+      const double dy = g.y[i] - prev_y_[id];
+      if (grid.periodic && std::fabs(dy) > 0.5 * height) continue;  // crossed the Lees-Edwards boundary
+      double dx = g.x[i] - prev_x_[id];
+      dx -= length_ * std::round(dx / length_);
+      const int k = grid.index(prev_y_[id] + 0.5 * dy);
+      if (k < 0 || k >= strips_) continue;
+      count[std::size_t(k)] += 1, sum[std::size_t(k)] += dx;
+    }
+    for (int k = 0; k < strips_; ++k)
+      if (count[std::size_t(k)] > 0) {
+        Transport& tr = transport_at(block, k);
+        tr.intervals += 1;
+        tr.v += sum[std::size_t(k)] / count[std::size_t(k)] / interval;
+      }
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    if (g.id[i] < n) prev_x_[g.id[i]] = g.x[i], prev_y_[g.id[i]] = g.y[i];
+  prev_t_ = t;
+}
+
+void StripProfiles::add_sample(int block, double t, const StripGrid& grid, const Grains& g,
                                const std::vector<ContactRecord>& contacts, std::size_t counted) {
   block = std::clamp(block, 0, blocks_ - 1);
+  add_transport(block, t, grid, g, counted);
   const double w = grid.width;
   const int n = grid.count;
   for (int k = 0; k < n; ++k) at(block, k).samples += length_ * w;  // area-time of the strip
@@ -158,17 +194,50 @@ ProfileTable StripProfiles::profiles(const StripGrid& grid, std::optional<double
     pooled[std::size_t(k)] = values(total);
   }
 
+  // transport velocity per block and pooled (equal weight per interval), and its counts
+  std::vector<std::vector<double>> block_vt(used.size(), std::vector<double>(std::size_t(n), 0.0));
+  std::vector<double> pooled_vt(std::size_t(n), 0.0), intervals(std::size_t(n), 0.0);
+  for (int k = 0; k < n; ++k) {
+    double v = 0;
+    for (std::size_t u = 0; u < used.size(); ++u) {
+      const Transport& tr = transport_at(used[u], k);
+      block_vt[u][std::size_t(k)] = tr.intervals > 0 ? tr.v / tr.intervals : 0.0;
+      v += tr.v, intervals[std::size_t(k)] += tr.intervals;
+    }
+    pooled_vt[std::size_t(k)] = intervals[std::size_t(k)] > 0 ? v / intervals[std::size_t(k)] : 0.0;
+  }
   const StripGrid ring{grid.y0, w, n, true};  // the strips seen through the periodic boundary
-  auto shear_rate_of = [&](const std::vector<Values>& v, int k) {
-    auto vx_at = [&](int kk) {
-      if (!velocity_jump) return v[std::size_t(kk)].vx;
-      const int kw = ring.fold(kk);
-      return v[std::size_t(kw)].vx + (kk >= n ? *velocity_jump : kk < 0 ? -*velocity_jump : 0.0);
+  // least-squares slope of the transport velocity over strips k-2..k+2 (fewer near an open end;
+  // the end strip and its two neighbours at the end), each strip weighted by its intervals
+  auto shear_rate_of = [&](const std::vector<double>& vt, int k) {
+    int lo = k - 2, hi = k + 2;
+    if (!velocity_jump) {
+      const int half = std::min({2, k, n - 1 - k});
+      lo = k - half, hi = k + half;
+      if (half == 0) lo = k == 0 ? 0 : n - 3, hi = k == 0 ? 2 : n - 1;
+      lo = std::max(lo, 0), hi = std::min(hi, n - 1);
+    }
+    double sw = 0, sy = 0, sv = 0;
+    auto each = [&](auto f) {
+      for (int kk = lo; kk <= hi; ++kk) {
+        const int kw = velocity_jump ? ring.fold(kk) : kk;
+        const double weight = intervals[std::size_t(kw)];
+        if (weight <= 0) continue;
+        const double jump = !velocity_jump ? 0.0 : kk >= n ? *velocity_jump : kk < 0 ? -*velocity_jump : 0.0;
+        f(weight, (kk - k) * w, vt[std::size_t(kw)] + jump);
+      }
     };
-    if (velocity_jump || (k > 0 && k < n - 1)) return (vx_at(k + 1) - vx_at(k - 1)) / (2 * w);
-    if (n < 2) return 0.0;
-    return k == 0 ? (vx_at(1) - vx_at(0)) / w : (vx_at(n - 1) - vx_at(n - 2)) / w;
+    each([&](double wt, double y, double v) { sw += wt, sy += wt * y, sv += wt * v; });
+    if (sw <= 0) return 0.0;
+    double syy = 0, syv = 0;
+    each([&](double wt, double y, double v) {
+      syy += wt * (y - sy / sw) * (y - sy / sw), syv += wt * (y - sy / sw) * (v - sv / sw);
+    });
+    return syy > 0 ? syv / syy : 0.0;
   };
+
+  auto values_of = [&](int u) -> const std::vector<Values>& { return u < 0 ? pooled : block_values[std::size_t(u)]; };
+  auto vt_of = [&](int u) -> const std::vector<double>& { return u < 0 ? pooled_vt : block_vt[std::size_t(u)]; };
 
   using Getter = double (*)(const Values&);
   const std::vector<std::pair<std::string, Getter>> direct = {
@@ -182,23 +251,25 @@ ProfileTable StripProfiles::profiles(const StripGrid& grid, std::optional<double
       {"dvx", [](const Values& v) { return v.dvx; }},
       {"dvy", [](const Values& v) { return v.dvy; }},
   };
+  // value_of(u, k): strip k of block u, or of the pooled sums for u = -1
   auto fill = [&](const std::string& name, auto value_of) {
     ProfileColumn col;
     for (int k = 0; k < n; ++k) {
       std::vector<double> bv;
-      for (std::size_t u = 0; u < used.size(); ++u) bv.push_back(value_of(block_values[u], k));
-      col.value.push_back(value_of(pooled, k));
+      for (std::size_t u = 0; u < used.size(); ++u) bv.push_back(value_of(int(u), k));
+      col.value.push_back(value_of(-1, k));
       col.err.push_back(block_error(bv));
       col.count.push_back(std::int64_t(pooled[std::size_t(k)].count));
     }
     table.columns[name] = std::move(col);
   };
   for (const auto& [name, get] : direct)
-    fill(name, [get = get](const std::vector<Values>& v, int k) { return get(v[std::size_t(k)]); });
-  fill("shear_rate", [&](const std::vector<Values>& v, int k) { return shear_rate_of(v, k); });
-  fill("inertial_number", [&](const std::vector<Values>& v, int k) {
-    const double p = v[std::size_t(k)].syy;
-    return p > 0 ? std::fabs(shear_rate_of(v, k)) / std::sqrt(p) : 0.0;
+    fill(name, [&, get = get](int u, int k) { return get(values_of(u)[std::size_t(k)]); });
+  fill("vx_transport", [&](int u, int k) { return vt_of(u)[std::size_t(k)]; });
+  fill("shear_rate", [&](int u, int k) { return shear_rate_of(vt_of(u), k); });
+  fill("inertial_number", [&](int u, int k) {
+    const double p = values_of(u)[std::size_t(k)].syy;
+    return p > 0 ? std::fabs(shear_rate_of(vt_of(u), k)) / std::sqrt(p) : 0.0;
   });
   return table;
 }

@@ -10,8 +10,17 @@
 //    shared among the strips its branch vector crosses in proportion to the length inside each.
 // Compression is positive. The stress of a strip is its sum / (L w samples).
 // Error bars: the measurement is cut into blocks in time; err = std(block values)/sqrt(blocks).
-// Shear rate: central difference of the pooled vx profile, (vx[k+1] - vx[k-1]) / (2 w); one-sided
-// at open ends; across a Lees-Edwards boundary the image velocity jump is added.
+// Shear rate (column shear_rate, and inertial_number = |shear_rate| / sqrt(sigma_yy)): the slope of
+// the transport velocity profile vx_transport by least squares over the strip and its two
+// neighbours on each side (fewer near an open end, three strips at the end strip itself); across
+// a Lees-Edwards boundary the image velocity jump is added. The transport velocity of a strip is
+// measured from grain displacements, not sampled velocities: between two samples every grain's
+// x displacement counts for the strip of its mid-point, and the strip's mean displacement over
+// the interval / interval is averaged over intervals with equal weight. Displacements integrate
+// the velocity over every step, so the rattling of caged grains cancels instead of adding noise,
+// and equal weights per interval keep a coherent plug motion (the whole plug speeding up and
+// slowing down while its layers move in and out of the strips) from appearing as a gradient.
+// The grain-weighted vx column (the mean momentum / mass) is kept as it was.
 #include <cmath>
 #include <optional>
 #include <vector>
@@ -46,7 +55,8 @@ class StripProfiles {
 
   /// Add one sample of the state (contacts: the records of the force pass at this state). Only
   /// grains [0, counted) count as grains of the flow (walls are not); every contact counts.
-  void add_sample(int block, const StripGrid& grid, const Grains& g,
+  /// `t`: the time of the sample (transport velocity from the displacements since the last one).
+  void add_sample(int block, double t, const StripGrid& grid, const Grains& g,
                   const std::vector<ContactRecord>& contacts, std::size_t counted = SIZE_MAX);
 
   /// Profiles over the strips. `velocity_jump`: for PS the velocity of the image above
@@ -60,15 +70,19 @@ class StripProfiles {
   int blocks_with_data() const;
 
   /// After loading a checkpoint: the scene's strips and blocks, sums of that size.
-  void check_state(int strips, int blocks) const {
+  void check_state(int strips, int blocks, std::size_t grains) const {
     require_state(strips_ == strips && blocks_ == blocks, "the strip or block count differs from the scene's");
     require_state(sums_.size() == std::size_t(strips_) * std::size_t(blocks_), "profile sums do not match the strips");
+    require_state(transport_.size() == sums_.size(), "transport sums do not match the strips");
+    require_state(prev_x_.size() == prev_y_.size() && (prev_x_.empty() || prev_x_.size() == grains),
+                  "the previous positions do not match the grains");
   }
 
   template <class A>
   void state(A& a) {
     a.tag("strip_profiles");
     a.io(strips_), a.io(blocks_), a.io(length_), a.io(mean_width_sum_), a.io(mean_width_samples_), a.io(sums_);
+    a.io(transport_), a.io(prev_t_), a.io(prev_x_), a.io(prev_y_);
   }
 
  private:
@@ -80,6 +94,10 @@ class StripProfiles {
     double cxx = 0, cxy = 0, cyy = 0;  ///< contact sums F_a l_b
     void add(const Sums& o);
   };
+  struct Transport {
+    double intervals = 0;  ///< intervals with grains in the strip
+    double v = 0;          ///< sum over them of the strip's mean displacement / interval
+  };
   struct Values {
     double phi, vx, sxx, sxy, syy, dvx, dvy, dv, count;
   };
@@ -90,6 +108,11 @@ class StripProfiles {
   /// Values of pooled sums; `kinetic_override`: the kinetic sums to use instead of those of `s`
   /// (whole cell: the sum of the strips' own fluctuations, not the variance of the mean flow).
   static Values values(const Sums& s, const Kinetic* kinetic_override = nullptr);
+  void add_transport(int block, double t, const StripGrid& grid, const Grains& g, std::size_t counted);
+  Transport& transport_at(int block, int strip) { return transport_[std::size_t(block) * strips_ + strip]; }
+  const Transport& transport_at(int block, int strip) const {
+    return transport_[std::size_t(block) * strips_ + strip];
+  }
   Sums& at(int block, int strip) { return sums_[std::size_t(block) * strips_ + strip]; }
   const Sums& at(int block, int strip) const { return sums_[std::size_t(block) * strips_ + strip]; }
 
@@ -97,6 +120,9 @@ class StripProfiles {
   double length_;
   double mean_width_sum_ = 0, mean_width_samples_ = 0;
   std::vector<Sums> sums_;  ///< [block][strip]
+  std::vector<Transport> transport_;  ///< [block][strip]
+  double prev_t_ = 0;
+  std::vector<double> prev_x_, prev_y_;  ///< by grain id at the last sample (empty before the first)
 };
 
 }  // namespace nlgran::dem
