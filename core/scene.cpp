@@ -183,6 +183,9 @@ const std::vector<KeySpec>& schema() {
                  "frame of the MSD displacements",
                  [](Scene& s, const toml::node& n) { s.measure.msd_frame = n.as_string()->get(); },
                  {"breathing", "lab"}});
+    k.push_back(integer("measure", "shear_rate_strips", 1, 5, ALL, R::never,
+                        "strips on each side of the shear-rate slope",
+                        int_to([](Scene& s) -> int& { return s.measure.shear_rate_strips; })));
     k.push_back(real("measure", "caging_alpha", 0, true, 1, true, ALL, R::never,
                      "MSD exponent below which a strip is caged",
                      real_to([](Scene& s) -> double& { return s.measure.caging_alpha; })));

@@ -47,6 +47,7 @@ struct MeasureParams {
   bool cage_events = false;       ///< record cage-escape events
   double cage_radius = 0.3;       ///< cage-escape distance, in d
   double caging_alpha = 0.5;      ///< a strip is caged when the MSD exponent dips below this
+  int shear_rate_strips = 1;      ///< strips on each side in the least-squares slope of the shear rate
   /// frame of the MSD displacements: "breathing" takes out the affine dilation of the packing
   /// (y relative to the bottom wall, or the centre of mass, scaled by a fixed over the current
   /// wall separation or PS cell height); "lab" keeps it

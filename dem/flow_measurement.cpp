@@ -65,7 +65,7 @@ void FlowMeasurement::add_msd(std::int64_t k, const std::vector<double>& y_by_id
 void FlowMeasurement::finish(RunData& data, const StripGrid& mean_grid, std::optional<double> velocity_jump,
                              bool bulk, const std::vector<double>& max_displacement,
                              std::vector<std::string>& warnings) const {
-  data.profiles = profiles_.profiles(mean_grid, velocity_jump);
+  data.profiles = profiles_.profiles(mean_grid, velocity_jump, plan_.shear_rate_strips);
   if (bulk) data.bulk = profiles_.bulk();
   data.msd = msd_.table();
 

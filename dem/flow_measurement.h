@@ -26,6 +26,7 @@ struct MeasurementPlan {
   double dt = 1e-3;
   int msd_origins = 100, msd_lags = 48;
   double caging_alpha = 0.5;
+  int shear_rate_strips = 1;  ///< strips on each side of the shear-rate slope
   std::uint64_t seed = 1;
   int blocks = 10;
 };

@@ -62,6 +62,7 @@ inline MeasurementPlan measurement_plan(const Scene& scene, int strips, std::int
   plan.msd_origins = scene.measure.msd_origins;
   plan.msd_lags = scene.measure.msd_lags;
   plan.caging_alpha = scene.measure.caging_alpha;
+  plan.shear_rate_strips = scene.measure.shear_rate_strips;
   plan.seed = scene.seed;
   plan.blocks = blocks;
   return plan;

@@ -172,7 +172,7 @@ int StripProfiles::blocks_with_data() const {
   return used;
 }
 
-ProfileTable StripProfiles::profiles(const StripGrid& grid, std::optional<double> velocity_jump) const {
+ProfileTable StripProfiles::profiles(const StripGrid& grid, std::optional<double> velocity_jump, int window) const {
   const int n = strips_;
   ProfileTable table;
   table.y.resize(std::size_t(n));
@@ -207,12 +207,13 @@ ProfileTable StripProfiles::profiles(const StripGrid& grid, std::optional<double
     pooled_vt[std::size_t(k)] = intervals[std::size_t(k)] > 0 ? v / intervals[std::size_t(k)] : 0.0;
   }
   const StripGrid ring{grid.y0, w, n, true};  // the strips seen through the periodic boundary
-  // least-squares slope of the transport velocity over strips k-2..k+2 (fewer near an open end;
-  // the end strip and its two neighbours at the end), each strip weighted by its intervals
+  // least-squares slope of the transport velocity over strips k-window..k+window (fewer near an
+  // open end; the end strip and its two neighbours at the end), each weighted by its intervals
+  window = std::max(1, velocity_jump ? std::min(window, (n - 1) / 2) : window);
   auto shear_rate_of = [&](const std::vector<double>& vt, int k) {
-    int lo = k - 2, hi = k + 2;
+    int lo = k - window, hi = k + window;
     if (!velocity_jump) {
-      const int half = std::min({2, k, n - 1 - k});
+      const int half = std::min({window, k, n - 1 - k});
       lo = k - half, hi = k + half;
       if (half == 0) lo = k == 0 ? 0 : n - 3, hi = k == 0 ? 2 : n - 1;
       lo = std::max(lo, 0), hi = std::min(hi, n - 1);

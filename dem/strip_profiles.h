@@ -11,8 +11,9 @@
 // Compression is positive. The stress of a strip is its sum / (L w samples).
 // Error bars: the measurement is cut into blocks in time; err = std(block values)/sqrt(blocks).
 // Shear rate (column shear_rate, and inertial_number = |shear_rate| / sqrt(sigma_yy)): the slope of
-// the transport velocity profile vx_transport by least squares over the strip and its two
-// neighbours on each side (fewer near an open end, three strips at the end strip itself); across
+// the transport velocity profile vx_transport by least squares over the strip and `window`
+// neighbours on each side (measure.shear_rate_strips, default 1: the central difference; fewer
+// near an open end, the three strips at the end for the end strip itself); across
 // a Lees-Edwards boundary the image velocity jump is added. The transport velocity of a strip is
 // measured from grain displacements, not sampled velocities: between two samples every grain's
 // x displacement counts for the strip of its mid-point, and the strip's mean displacement over
@@ -61,7 +62,8 @@ class StripProfiles {
 
   /// Profiles over the strips. `velocity_jump`: for PS the velocity of the image above
   /// (shear rate * H), used by the shear-rate stencil across the periodic boundary.
-  ProfileTable profiles(const StripGrid& mean_grid, std::optional<double> velocity_jump) const;
+  /// `window`: strips on each side of the least-squares slope of the shear rate.
+  ProfileTable profiles(const StripGrid& mean_grid, std::optional<double> velocity_jump, int window = 1) const;
 
   /// Whole-cell values (PS): mu, inertial_number (shear rate from the regression slope of v_x on
   /// y over all grains), phi, dv, sigma_*.

@@ -61,3 +61,9 @@ add_test(NAME validation_caging
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/validation/caging.sh $<TARGET_FILE:nlgran>
                  ${PROJECT_SOURCE_DIR}/scenes/validation ${CMAKE_BINARY_DIR}/validation/caging)
 set_tests_properties(validation_caging PROPERTIES LABELS validation TIMEOUT 7200)
+
+# Error bars against the scatter of independent seeds (quick PSG, PS at I = 0.002): ctest -L validation
+add_test(NAME validation_error_bars
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/validation/error_bars.sh $<TARGET_FILE:nlgran>
+                 ${PROJECT_SOURCE_DIR}/scenes ${CMAKE_BINARY_DIR}/validation/error_bars)
+set_tests_properties(validation_error_bars PROPERTIES LABELS validation TIMEOUT 7200)

@@ -34,7 +34,7 @@ double wrap(double x) { return x - kLength * std::floor(x / kLength); }
 /// Sample `samples` states 0.1 apart; `place(t, i, x, y, vx)` sets grain i at time t.
 template <class Place>
 ProfileTable measure(Lattice& lat, const StripGrid& grid, int samples, Place place,
-                     std::optional<double> jump = std::nullopt) {
+                     std::optional<double> jump = std::nullopt, int window = 1) {
   StripProfiles profiles(grid.count, 10, kLength);
   for (int s = 0; s < samples; ++s) {
     const double t = 0.1 * s;
@@ -45,7 +45,7 @@ ProfileTable measure(Lattice& lat, const StripGrid& grid, int samples, Place pla
     }
     profiles.add_sample(s * 10 / samples, t, grid, lat.g, {});
   }
-  return profiles.profiles(grid, jump);
+  return profiles.profiles(grid, jump, window);
 }
 }  // namespace
 
@@ -109,25 +109,29 @@ TEST_CASE("caged grains rattling fast about slowly creeping sites resolve the cr
   // within 0.01 of its site with a velocity of rms 0.1 about the creep (the plug of PF H = 40),
   // both new at each sample (the rattling decorrelates within a sample interval). The sampled
   // velocities scatter by 0.1 / sqrt(grains x samples) = 3e-4 per block; the displacements only
-  // by the cage size / block duration, ~4e-5 per strip and block, a third of that for the slope.
+  // by the cage size / block duration, ~4e-5 per strip and block.
   Lattice lat(20, 20, 0.5);
   const StripGrid grid{0.0, 1.0, 20, false};
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> cage(-0.01, 0.01);
   std::normal_distribution<double> rattle(0.0, 0.1);
-  const auto table = measure(lat, grid, 5000, [&](double t, std::size_t i, double& x, double& y, double& vx) {
+  auto place = [&](double t, std::size_t i, double& x, double& y, double& vx) {
     vx = 1e-4 * lat.y0[i] + rattle(rng);
     x = lat.x0[i] + 1e-4 * lat.y0[i] * t + cage(rng);
     y = lat.y0[i];
-  });
-  const auto& gd = table.columns.at("shear_rate");
-  const auto& vx = table.columns.at("vx");
-  for (int k = 2; k < 18; ++k) {
-    INFO("strip " << k << ": " << gd.value[std::size_t(k)] << " +- " << gd.err[std::size_t(k)]
-                  << ", sampled vx err " << vx.err[std::size_t(k)]);
-    CHECK(gd.value[std::size_t(k)] == Approx(1e-4).margin(1.5e-5));
-    CHECK(gd.err[std::size_t(k)] < 1e-5);
-    // a central difference of the sampled velocities would be 20x noisier and more
-    CHECK(gd.err[std::size_t(k)] < vx.err[std::size_t(k)] / 20);
+  };
+  // one strip on each side (the central difference) and two (the error a further 2x smaller)
+  for (const auto& [window, limit] : {std::pair{1, 2e-5}, std::pair{2, 1e-5}}) {
+    const auto table = measure(lat, grid, 5000, place, std::nullopt, window);
+    const auto& gd = table.columns.at("shear_rate");
+    const auto& vx = table.columns.at("vx");
+    for (int k = 2; k < 18; ++k) {
+      INFO("window " << window << ", strip " << k << ": " << gd.value[std::size_t(k)] << " +- "
+                     << gd.err[std::size_t(k)] << ", sampled vx err " << vx.err[std::size_t(k)]);
+      CHECK(gd.value[std::size_t(k)] == Approx(1e-4).margin(1.5 * limit));
+      CHECK(gd.err[std::size_t(k)] < limit);
+      // a central difference of the sampled velocities is 20x noisier and more
+      CHECK(gd.err[std::size_t(k)] < vx.err[std::size_t(k)] / 20);
+    }
   }
 }
