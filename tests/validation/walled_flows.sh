@@ -33,9 +33,9 @@ with open(sys.argv[2], "w") as out:
 # The creep checks (strips within 2 d of a wall left out; yield mu_s from the scene's [model]):
 # - every strip whose shear rate exceeds twice its error shears with the stress: the sign of the
 #   shear rate opposite to that of sigma_xy (compression positive);
-# - I falls away from the driving wall (PSG: towards the bottom; PF: from each wall towards the
-#   centre, where sigma_xy changes sign) from strip to strip within errors: no rise beyond twice
-#   the error of the difference;
+# - I falls away from the driving wall (PSG: towards the bottom, from 3 d below the moving wall;
+#   PF: from each wall towards the centre, where sigma_xy changes sign) from strip to strip within
+#   errors: no rise beyond twice the error of the difference;
 # - the creep below yield in decades: from I where mu crosses mu_s down to the smallest I with
 #   I / err >= 3 (at least 1 decade).
 import re
@@ -52,7 +52,10 @@ print(f"strips shearing against the stress (|rate| > 2 err, same sign as sigma_x
 poiseuille = f.attrs["geometry"] in (b"poiseuille", "poiseuille")
 centre = min(inner, key=lambda k: abs(sxy[k])) if poiseuille else inner[0]
 # walks away from the driving wall(s): each a list of strips in order
-walks = [inner[::-1]] if not poiseuille else [[k for k in inner if k <= centre], [k for k in inner if k >= centre][::-1]]
+# PSG: from 3 d below the moving wall (within 3 d of the rough moving wall I falls towards it while
+# mu rises: the wall layer, seen with the grain-weighted estimator as well; not the creep)
+walks = ([[k for k in inner if y[k] < H - 3.0][::-1]] if not poiseuille
+         else [[k for k in inner if k <= centre], [k for k in inner if k >= centre][::-1]])
 rises = []
 for walk in walks:
     for a, b in zip(walk, walk[1:]):
