@@ -2,6 +2,7 @@ set terminal pngcairo size 1200,550 noenhanced font 'Sans,11'
 set output 'walled-flows.png'
 set multiplot layout 1,2
 set logscale x
+set format x '%.0e'
 set ylabel 'y / d (from the bottom wall line)'
 set key bottom right
 set xlabel 'inertial number I'

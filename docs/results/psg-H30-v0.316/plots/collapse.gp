@@ -5,4 +5,4 @@ set xlabel 'x = |mu - mu_0| |y - y_0| / d'
 set ylabel 'I / |mu - mu_0|'
 F(x, A, B) = A / (x**2 + B * sqrt(x))
 set samples 400
-plot [1e-4:10] 'collapse.dat' using 1:2 pt 7 title 'DEM, below yield', F(x, 0.00242253, 0.0326343) lw 2 title 'F_- fitted (A_s = 0.002423, B_s = 0.03263)', F(x, 0.002, 0.03) dt 2 lw 2 title 'F_- of the scene'
+plot [1e-4:10] 'collapse.dat' using 1:2 pt 7 title 'DEM, below yield', F(x, 0.0024309, 0.0327944) lw 2 title 'F_- fitted (A_s = 0.002431, B_s = 0.03279)', F(x, 0.002, 0.03) dt 2 lw 2 title 'F_- of the scene'
