@@ -38,13 +38,13 @@ for arg in sys.argv[4:]:
 fig, ax = plt.subplots(1, 3, figsize=(15, 4.6))
 markers = {"20": "v", "40": "o", "60": "s", "80": "D"}
 for r in ps:
-    size = r["label"].split("H=")[1].split()[0] if "H=" in r["label"] else "40"
+    size = r["label"].split("H=")[1] if "H=" in r["label"] else "40"
     kw = dict(color="k", marker=markers.get(size, "o"), ls="none", ms=7, mfc="none")
     ax[0].plot(r["I"], r["dv"] / np.sqrt(r["p"]), **kw)
     ax[1].plot(r["I"], r["D"] / (r["rate"]), **kw)
     ax[2].plot(r["I"], r["D"] / r["dv"], **kw)
 for size, m in markers.items():
-    if any(("H=" + size) in r["label"] for r in ps):
+    if any(r["label"] == "H=" + size for r in ps):
         ax[0].plot([], [], color="k", marker=m, ls="none", mfc="none", label=f"PS H = L = {size} (whole cell)")
 colours = ["tab:blue", "tab:red", "tab:green", "tab:purple"]
 summary = []

@@ -42,6 +42,7 @@ status=${PIPESTATUS[0]}
 /usr/bin/python3 - "$out" <<'PY' | tee "$out/low_inertial_number.md"
 import sys, glob, h5py, numpy as np
 out = sys.argv[1]
+mus = {}
 print("| I | H = L | seeds | μ | D / (d² γ̇) | δv / (γ̇ d) | D / (δv d) | steady runs |")
 print("|---|---|---|---|---|---|---|---|")
 for I, sizes in [("0.002", [20, 30, 60]), ("0.005", [20, 40, 80])]:
@@ -66,18 +67,23 @@ for I, sizes in [("0.002", [20, 30, 60]), ("0.005", [20, 40, 80])]:
         dv, _ = stat("dv")
         print(f"| {I} | {h} | {len(rows)} | {mu:.4f} ± {mue:.4f} | {D / rate:.3f} ± {De / rate:.3f} | {dv / rate:.2f} | "
               f"{D / dv:.3f} | {sum(r['steady'] for r in rows)} of {len(rows)} |")
+        mus[(I, h)] = (mu, mue)
+# the target: mu at I = 0.002 within 0.26 +- 0.01 (mean over the seeds of H = 30), at a box size
+# beyond which it no longer changes (H = 60 within 2 errors of H = 30)
+(m30, e30), (m60, e60) = mus.get(("0.002", 30), (np.nan, np.nan)), mus.get(("0.002", 60), (np.nan, np.nan))
+ok = abs(m30 - 0.26) <= 0.01 and abs(m60 - m30) <= 2 * np.hypot(e30, e60)
+print(f"\nmu(I = 0.002): H = 30 {m30:.4f} ± {e30:.4f} (5 seeds), H = 60 {m60:.4f} ± {e60:.4f}: "
+      f"{'ok' if ok else 'FAIL'} (target 0.26 ± 0.01, no change with the box beyond 2 errors)")
+sys.exit(0 if ok else 1)
 PY
-walled=""
-for f in "$out/../psg-H30-v0.316.h5" "$out/../pf-H40-G0.036.h5"; do
-  [ -s "$f" ] && walled="$walled WALLED:$(basename "$f" .h5 | cut -d- -f1,2 | tr a-z A-Z | sed 's/-H/ H = /'):$f"
-done
-ps_runs=""
+[ "${PIPESTATUS[0]}" = 0 ] || status=1
+args=()
 for f in "$out"/ps-H*-I0.00[25]*.h5 "$out"/../ps-H40-I*.h5; do
-  [ -s "$f" ] || continue
-  h=$(basename "$f" | sed 's/ps-H\([0-9]*\)-.*/\1/')
-  ps_runs="$ps_runs PS:H=$h $(basename "$f" .h5):$f"
+  [ -s "$f" ] && args+=("PS:H=$(basename "$f" | sed 's/ps-H\([0-9]*\)-.*/\1/'):$f")
 done
+[ -s "$out/../psg-H30-v0.316.h5" ] && args+=("WALLED:PSG H = 30:$out/../psg-H30-v0.316.h5")
+[ -s "$out/../pf-H40-G0.036.h5" ] && args+=("WALLED:PF H = 40:$out/../pf-H40-G0.036.h5")
 mu_s=$(sed -n 's/^mu_s = //p' "$scenes/validation/psg-H30-v0.316.toml")
 /usr/bin/python3 "$here/dv_and_diffusion.py" "$mu_s" "$out/dv-and-diffusion.png" "$out/dv-and-diffusion.json" \
-  $ps_runs $walled >"$out/dv-and-diffusion.md" || status=1
+  "${args[@]}" >"$out/dv-and-diffusion.md" || status=1
 exit "$status"
