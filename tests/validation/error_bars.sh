@@ -54,7 +54,7 @@ for I, sizes in [("0.002", [20, 30, 60]), ("0.005", [20, 40, 80])]:
         for fn in files:
             with h5py.File(fn, "r") as f:
                 b = {k: float(f["bulk"][k][()]) for k in ("mu", "mu_err", "diffusivity", "diffusivity_err", "dv", "shear_rate")}
-                b["steady"] = bool(f["steadiness"].attrs["steady"])
+                b["steady"] = bool(f["steadiness"].attrs["steady"]) if "steadiness" in f else False
             rows.append(b)
         def stat(key, err=None):
             v = np.array([r[key] for r in rows])
