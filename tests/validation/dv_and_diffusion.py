@@ -36,7 +36,7 @@ for arg in sys.argv[4:]:
                                D=p["diffusivity"][keep], rate=np.abs(p["shear_rate"][keep]), mu=p["mu"][keep]))
 
 fig, ax = plt.subplots(1, 3, figsize=(15, 4.6))
-markers = {"20": "v", "40": "o", "60": "s", "80": "D"}
+markers = {"20": "v", "30": "^", "40": "o", "60": "s", "80": "D"}
 for r in ps:
     size = r["label"].split("H=")[1] if "H=" in r["label"] else "40"
     kw = dict(color="k", marker=markers.get(size, "o"), ls="none", ms=7, mfc="none")
