@@ -3,22 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/statistics.h"
+
 namespace nlgran::dem {
 
 namespace {
 bool usable(double v) { return std::isfinite(v) && v > 0; }
-
-/// Error of the mean of independent estimates (one per group of origins): std / sqrt(n); NaN
-/// for fewer than two.
-double error_of_mean(const std::vector<double>& v) {
-  if (v.size() < 2) return std::numeric_limits<double>::quiet_NaN();
-  double mean = 0;
-  for (double d : v) mean += d;
-  mean /= double(v.size());
-  double var = 0;
-  for (double d : v) var += (d - mean) * (d - mean);
-  return std::sqrt(var / double(v.size() - 1) / double(v.size()));
-}
 
 /// Weighted fit of m = 2 D t + c over [lo, hi]; returns D (NaN if singular).
 double fit_window(const std::vector<double>& t, const std::vector<double>& m, std::size_t lo,

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/statistics.h"
+
 namespace nlgran::dem {
 
 namespace {
@@ -13,20 +15,8 @@ double disk_area_below(double u, double yc, double a) {
          0.5 * units::pi * a * a;
 }
 
-
-double mean_of(const std::vector<double>& v) {
-  double s = 0;
-  for (double x : v) s += x;
-  return v.empty() ? 0 : s / double(v.size());
-}
-/// Standard error of the mean of block values.
-double block_error(const std::vector<double>& v) {
-  if (v.size() < 2) return 0;
-  const double m = mean_of(v);
-  double s = 0;
-  for (double x : v) s += (x - m) * (x - m);
-  return std::sqrt(s / double(v.size() - 1) / double(v.size()));
-}
+/// Error bar of block values (0 with fewer than two blocks).
+double block_error(const std::vector<double>& v) { return v.size() < 2 ? 0.0 : error_of_mean(v); }
 }  // namespace
 
 void StripProfiles::Sums::add(const Sums& o) {

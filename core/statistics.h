@@ -1,0 +1,21 @@
+#pragma once
+// Small statistics shared by the measurements.
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace nlgran {
+
+/// Standard error of the mean of independent estimates (time blocks, groups of MSD origins):
+/// std / sqrt(n); NaN for fewer than two.
+inline double error_of_mean(const std::vector<double>& v) {
+  if (v.size() < 2) return std::numeric_limits<double>::quiet_NaN();
+  double mean = 0;
+  for (double d : v) mean += d;
+  mean /= double(v.size());
+  double var = 0;
+  for (double d : v) var += (d - mean) * (d - mean);
+  return std::sqrt(var / double(v.size() - 1) / double(v.size()));
+}
+
+}  // namespace nlgran
