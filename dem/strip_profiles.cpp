@@ -44,14 +44,13 @@ void StripProfiles::add_transport(int block, double t, const StripGrid& grid, co
     std::vector<double> count(std::size_t(strips_), 0.0), sum(std::size_t(strips_), 0.0);
     const double height = grid.count * grid.width;
     for (std::size_t i = 0; i < n; ++i) {
-      const std::size_t id = g.id[i];
-      if (id >= n) continue;
+      const std::size_t id = g.id[i];  // flowing grains have ids below `counted` (walls come last)
       const double dy = g.y[i] - prev_y_[id];
       if (grid.periodic && std::fabs(dy) > 0.5 * height) continue;  // crossed the Lees-Edwards boundary
       double dx = g.x[i] - prev_x_[id];
       dx -= length_ * std::round(dx / length_);
       const int k = grid.index(prev_y_[id] + 0.5 * dy);
-      if (k < 0 || k >= strips_) continue;
+      if (k < 0) continue;
       count[std::size_t(k)] += 1, sum[std::size_t(k)] += dx;
     }
     for (int k = 0; k < strips_; ++k)
@@ -61,8 +60,7 @@ void StripProfiles::add_transport(int block, double t, const StripGrid& grid, co
         tr.v += sum[std::size_t(k)] / count[std::size_t(k)] / interval;
       }
   }
-  for (std::size_t i = 0; i < n; ++i)
-    if (g.id[i] < n) prev_x_[g.id[i]] = g.x[i], prev_y_[g.id[i]] = g.y[i];
+  for (std::size_t i = 0; i < n; ++i) prev_x_[g.id[i]] = g.x[i], prev_y_[g.id[i]] = g.y[i];
   prev_t_ = t;
 }
 
@@ -200,35 +198,34 @@ ProfileTable StripProfiles::profiles(const StripGrid& grid, std::optional<double
   // least-squares slope of the transport velocity over strips k-window..k+window (fewer near an
   // open end; the end strip and its two neighbours at the end), each weighted by its intervals
   window = std::max(1, velocity_jump ? std::min(window, (n - 1) / 2) : window);
-  auto shear_rate_of = [&](const std::vector<double>& vt, int k) {
-    int lo = k - window, hi = k + window;
-    if (!velocity_jump) {
-      const int half = std::min({window, k, n - 1 - k});
-      lo = k - half, hi = k + half;
-      if (half == 0) lo = k == 0 ? 0 : n - 3, hi = k == 0 ? 2 : n - 1;
-      lo = std::max(lo, 0), hi = std::min(hi, n - 1);
-    }
-    double sw = 0, sy = 0, sv = 0;
-    auto each = [&](auto f) {
+  auto rates_of = [&](const std::vector<double>& vt) {
+    std::vector<double> rate(std::size_t(n), 0.0);
+    for (int k = 0; k < n; ++k) {
+      int lo = k - window, hi = k + window;
+      if (!velocity_jump) {
+        const int half = std::min({window, k, n - 1 - k});
+        lo = half > 0 ? k - half : k == 0 ? 0 : std::max(0, n - 3);
+        hi = half > 0 ? k + half : k == 0 ? std::min(2, n - 1) : n - 1;
+      }
+      double sw = 0, sy = 0, sv = 0, syy = 0, syv = 0;
       for (int kk = lo; kk <= hi; ++kk) {
         const int kw = velocity_jump ? ring.fold(kk) : kk;
-        const double weight = intervals[std::size_t(kw)];
-        if (weight <= 0) continue;
         const double jump = !velocity_jump ? 0.0 : kk >= n ? *velocity_jump : kk < 0 ? -*velocity_jump : 0.0;
-        f(weight, (kk - k) * w, vt[std::size_t(kw)] + jump);
+        const double wt = intervals[std::size_t(kw)], y = (kk - k) * w, v = vt[std::size_t(kw)] + jump;
+        sw += wt, sy += wt * y, sv += wt * v, syy += wt * y * y, syv += wt * y * v;
       }
-    };
-    each([&](double wt, double y, double v) { sw += wt, sy += wt * y, sv += wt * v; });
-    if (sw <= 0) return 0.0;
-    double syy = 0, syv = 0;
-    each([&](double wt, double y, double v) {
-      syy += wt * (y - sy / sw) * (y - sy / sw), syv += wt * (y - sy / sw) * (v - sv / sw);
-    });
-    return syy > 0 ? syv / syy : 0.0;
+      const double spread = sw * syy - sy * sy;
+      rate[std::size_t(k)] = spread > 0 ? (sw * syv - sy * sv) / spread : 0.0;
+    }
+    return rate;
   };
+  std::vector<std::vector<double>> block_rate;
+  for (const auto& vt : block_vt) block_rate.push_back(rates_of(vt));
+  const std::vector<double> pooled_rate = rates_of(pooled_vt);
 
   auto values_of = [&](int u) -> const std::vector<Values>& { return u < 0 ? pooled : block_values[std::size_t(u)]; };
   auto vt_of = [&](int u) -> const std::vector<double>& { return u < 0 ? pooled_vt : block_vt[std::size_t(u)]; };
+  auto rate_of = [&](int u) -> const std::vector<double>& { return u < 0 ? pooled_rate : block_rate[std::size_t(u)]; };
 
   using Getter = double (*)(const Values&);
   const std::vector<std::pair<std::string, Getter>> direct = {
@@ -257,10 +254,10 @@ ProfileTable StripProfiles::profiles(const StripGrid& grid, std::optional<double
   for (const auto& [name, get] : direct)
     fill(name, [&, get = get](int u, int k) { return get(values_of(u)[std::size_t(k)]); });
   fill("vx_transport", [&](int u, int k) { return vt_of(u)[std::size_t(k)]; });
-  fill("shear_rate", [&](int u, int k) { return shear_rate_of(vt_of(u), k); });
+  fill("shear_rate", [&](int u, int k) { return rate_of(u)[std::size_t(k)]; });
   fill("inertial_number", [&](int u, int k) {
     const double p = values_of(u)[std::size_t(k)].syy;
-    return p > 0 ? std::fabs(shear_rate_of(vt_of(u), k)) / std::sqrt(p) : 0.0;
+    return p > 0 ? std::fabs(rate_of(u)[std::size_t(k)]) / std::sqrt(p) : 0.0;
   });
   return table;
 }
