@@ -11,9 +11,8 @@
 
 #include <toml++/toml.h>
 
-#include "core/units.h"
-
 #include "core/error.h"
+#include "core/units.h"
 
 namespace nlgran {
 

@@ -24,7 +24,8 @@ for arg in sys.argv[4:]:
     for path in paths.split(","):
         with h5py.File(path, "r") as f:
             p = {k: f["profiles"][k][()] for k in f["profiles"]}
-            walled = f.attrs["geometry"] != b"plane_shear" and f.attrs["geometry"] != "plane_shear"
+            geometry = f.attrs["geometry"]
+            walled = (geometry.decode() if isinstance(geometry, bytes) else geometry) != "plane_shear"
         runs.append(p)
     n = len(runs)
     y = runs[0]["y"]
@@ -41,7 +42,6 @@ for arg in sys.argv[4:]:
         rms = float(np.sqrt(np.mean(z**2))) if z.size else None
         entry["rms"][label] = rms
         entry["strips_used"][label] = int(ok.sum())
-        # the scatter of the seeds against the typical error, strip by strip (for the report)
         if rms is None or not (lo <= rms <= hi):
             failed.append(f"{flow} {label}: RMS z = {rms}")
     result.append(entry)

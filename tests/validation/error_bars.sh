@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Validation (ctest -L validation): error bars against the scatter of independent seeds, and the
-# plane-shear box size at low I. About 50 minutes on 2 cores (measured).
+# plane-shear box size at low I. 96 core-minutes (the sum of the runs' measured wall times), about
+# 50 minutes on 2 cores.
 # - Five seeds each of the quick PSG (H = 20) at 400 and 4000 t_i, and of PS at I = 0.002 with
 #   H = L = 20 and 30 (10000 t_i = 20 strains): the RMS of the pooled z-scores of mu, I and D over
 #   strips and seeds (error_bars.py) should lie within [0.77, 1.3].
