@@ -13,16 +13,16 @@
 // Shear rate (column shear_rate, and inertial_number = |shear_rate| / sqrt(sigma_yy)): the slope
 // of the transport velocity profile vx_transport by least squares over the strip and `window`
 // neighbours on each side (measure.shear_rate_strips; default 1, the central difference, which
-// overstates I by 21% where it falls 3x per strip, against 86% with two on each side); fewer near
-// an open end, the three strips at the end for the end strip itself; across a Lees-Edwards
-// boundary the image velocity jump is added. The transport velocity of a strip is measured from
-// grain displacements, not sampled velocities: between two samples every grain's x displacement
-// counts for the strip of its mid-point, and the strip's mean displacement over the interval /
-// interval is averaged over intervals with equal weight. Displacements integrate the velocity
-// over every step, so the rattling of caged grains cancels instead of adding noise, and equal
-// weights per interval keep a coherent plug motion (the whole plug speeding up and slowing down
-// while its layers move in and out of the strips) from appearing as a gradient.
-// The grain-weighted vx column (the mean momentum / mass) is kept as it was.
+// overstates I by 21% on an exponential profile falling 3x per strip, against 86% with two on
+// each side, computed); fewer near an open end, the three strips at the end for the end strip
+// itself; across a Lees-Edwards boundary the image velocity jump is added. The transport
+// velocity of a strip is measured from grain displacements, not sampled velocities: between two
+// samples every grain's x displacement counts for the strip of its mid-point, and the strip's
+// mean displacement over the interval / interval is averaged over intervals with equal weight.
+// Displacements integrate the velocity over every step, so the rattling of caged grains cancels
+// instead of adding noise, and equal weights per interval keep a coherent plug motion (the whole
+// plug speeding up and slowing down while its layers move in and out of the strips) from
+// appearing as a gradient. The grain-weighted vx column (the mean momentum / mass) is kept.
 #include <cmath>
 #include <optional>
 #include <vector>
