@@ -93,7 +93,8 @@ add_library(nlgran_compare
   compare/score.cpp
   compare/model_fits.cpp
   compare/paper_checks.cpp
-  compare/compare_run.cpp)
+  compare/compare_run.cpp
+  compare/study.cpp)
 target_include_directories(nlgran_compare PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(nlgran_compare PUBLIC nlgran_continuum Eigen3::Eigen)
 target_compile_options(nlgran_compare PRIVATE -Wno-maybe-uninitialized)  # inside Eigen's LM with -march=native
@@ -111,6 +112,8 @@ add_executable(nlgran
   apps/cmd_predict.cpp
   apps/cmd_compare.cpp
   apps/cmd_demo.cpp
+  apps/cmd_study.cpp
+  apps/study_report.cpp
   apps/report_writer.cpp
   apps/checkpoint_file.cpp
   apps/progress_line.cpp)

@@ -2,6 +2,7 @@
 // Checkpoints (RUN.h5.checkpoint) every run.checkpoint_every wall-clock seconds and on
 // SIGINT/SIGTERM (then stops with exit code 130); --resume continues from the checkpoint.
 #include <omp.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
@@ -63,6 +64,7 @@ int run_command(const RunOptions& o) {
     threads = saved_threads;
   }
   install_stop_handlers();
+  if (o.progress_fd >= 0) std::signal(SIGPIPE, SIG_IGN);  // a study that went away must not kill the run
   auto last_checkpoint = std::chrono::steady_clock::now();
   dem::CheckpointHook hook;
   hook.due = [&] {
@@ -76,7 +78,18 @@ int run_command(const RunOptions& o) {
   };
   hook.stop = [] { return stop_requested(); };
   ProgressLine line(!o.quiet, o.progress);
-  auto show = [&](const dem::RunProgress& p) { line(p); };
+  double last_report = -1;
+  auto show = [&](const dem::RunProgress& p) {
+    line(p);
+    if (o.progress_fd < 0) return;
+    const double now = std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+    if (now - last_report < 1 && p.phase != "done") return;
+    last_report = now;
+    char text[128];
+    const int n = std::snprintf(text, sizeof text, "%.6f %.1f %s\n", p.fraction, p.seconds_left, p.phase.c_str());
+    if (n > 0 && ::write(o.progress_fd, text, std::size_t(n)) < 0) {
+    }  // the study only displays it: a closed pipe must not stop the run
+  };
   const std::string resume_hint = "nlgran run " + o.scene + " -o " + o.output +
                                   " --resume --threads " + std::to_string(threads);
   RunData data;
@@ -169,6 +182,8 @@ void add_run_command(CLI::App& app, Action& action) {
                 "Continue from RUN.h5.checkpoint (same scene and thread count)");
   cmd->add_flag("--quiet", opts->quiet, "Print nothing but errors and warnings");
   cmd->add_flag("--progress", opts->progress, "Show progress even when stderr is not a terminal");
+  cmd->add_option("--progress-fd", opts->progress_fd, "(for nlgran study) progress lines to this file descriptor")
+      ->group("");
   cmd->callback([opts, &action] { action = [opts] { return run_command(*opts); }; });
 }
 

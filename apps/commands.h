@@ -21,6 +21,7 @@ struct RunOptions {
   std::string scene, output;
   int threads = 0;
   bool quiet = false, progress = false, resume = false;
+  int progress_fd = -1;  ///< `nlgran study`'s children: "fraction seconds_left phase" lines to this descriptor
 };
 struct PredictCliOptions {
   std::string scene, from, output;
@@ -46,5 +47,6 @@ void add_fit_local_command(CLI::App& app, Action& action);
 void add_predict_command(CLI::App& app, Action& action);
 void add_compare_command(CLI::App& app, Action& action);
 void add_demo_command(CLI::App& app, Action& action);
+void add_study_command(CLI::App& app, Action& action);
 
 }  // namespace nlgran::apps

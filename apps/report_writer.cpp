@@ -44,16 +44,15 @@ void json_fit(JsonWriter& j, const std::string& name, const compare::ParameterFi
   j.end_object();
 }
 
-// gnuplot: run the script in the plots directory; false if it failed or is missing.
-bool run_gnuplot(const std::string& plots_dir, const std::string& name) {
-  const std::string cmd = "cd '" + plots_dir + "' && gnuplot '" + name + ".gp' > /dev/null 2>&1";
-  return std::system(cmd.c_str()) == 0;
-}
-
 void write_file(const std::string& path, const std::string& text) { write_text_file(path, "report file", text); }
 
 const char* kTerminal = "set terminal pngcairo size 900,650 noenhanced font 'Sans,11'\n";  // model names contain @ and _
 }  // namespace
+
+bool run_gnuplot(const std::string& plots_dir, const std::string& name) {
+  const std::string cmd = "cd '" + plots_dir + "' && gnuplot '" + name + ".gp' > /dev/null 2>&1";
+  return std::system(cmd.c_str()) == 0;
+}
 
 ReportOutput write_report(const std::string& dir, const compare::CompareResult& r, const RunFile& run,
                           const Scene& scene) {

@@ -41,9 +41,17 @@ double log_or_floor(double v) { return std::log10(v > 0 && std::isfinite(v) ? v 
 
 ParameterFit fit_model_parameter(const ProfileTable& dem, const continuum::RunStress& rs, const ModelParams& params,
                                  const continuum::ModelSpec& spec, const ScoreOptions& o) {
+  return fit_model_parameter_pooled({{&dem, &rs, o}}, params, spec);
+}
+
+ParameterFit fit_model_parameter_pooled(const std::vector<FitRun>& runs, const ModelParams& params,
+                                        const continuum::ModelSpec& spec) {
   ParameterFit fit;
-  const WeightedLogData d = log_data(dem, "inertial_number", o, 0);
-  fit.points = int(d.y.size());
+  std::vector<WeightedLogData> data;
+  for (const FitRun& r : runs) {
+    data.push_back(log_data(*r.dem, "inertial_number", r.options, 0));
+    fit.points += int(data.back().y.size());
+  }
   if (fit.points < 3) {
     fit.status = "fewer than 3 strips with I > 0";
     return fit;
@@ -51,11 +59,16 @@ ParameterFit fit_model_parameter(const ProfileTable& dem, const continuum::RunSt
   auto chi2 = [&](double log_a) {
     ModelParams p = params;
     continuum::model_parameter(p, spec.fitted) = std::exp(log_a);
-    const ModelPrediction m = continuum::predict_on_stress(spec.name, rs.grid, rs.stress, p, "dem-stress");
     double c = 0;
-    for (std::size_t k = 0; k < d.y.size(); ++k) {
-      const double r = (log_or_floor(model_at(m.y, m.inertial_number, d.y[k])) - d.log_dem[k]) / d.sigma[k];
-      c += r * r;
+    for (std::size_t run = 0; run < runs.size(); ++run) {
+      const WeightedLogData& d = data[run];
+      if (d.y.empty()) continue;
+      const continuum::RunStress& rs = *runs[run].stress;
+      const ModelPrediction m = continuum::predict_on_stress(spec.name, rs.grid, rs.stress, p, "dem-stress");
+      for (std::size_t k = 0; k < d.y.size(); ++k) {
+        const double r = (log_or_floor(model_at(m.y, m.inertial_number, d.y[k])) - d.log_dem[k]) / d.sigma[k];
+        c += r * r;
+      }
     }
     return c;
   };
@@ -98,33 +111,48 @@ struct ScalingFunctor {
   using InputType = Eigen::VectorXd;
   using ValueType = Eigen::VectorXd;
   using JacobianType = Eigen::MatrixXd;
-  const WeightedLogData& d;
-  std::vector<double> y_all, mu_all;
-  double mu_0;
-  ScalingFunctor(const WeightedLogData& data, std::vector<double> y, std::vector<double> mu, double mu0)
-      : d(data), y_all(std::move(y)), mu_all(std::move(mu)), mu_0(mu0) {}
+  struct Run {
+    WeightedLogData d;
+    const std::vector<double>* y_all;
+    const std::vector<double>* mu_all;
+    double mu_0;
+  };
+  std::vector<Run> runs;
+  int n = 0;
   int inputs() const { return 2; }
-  int values() const { return int(d.y.size()); }
+  int values() const { return n; }
   int operator()(const InputType& x, ValueType& f) const {
-    continuum::ScalingParams p{mu_0, std::exp(x[0]), std::exp(x[1]), continuum::LocalLaw{mu_0}};
-    const auto r = continuum::scaling_inertial_number(y_all, mu_all, p);
-    for (std::size_t k = 0; k < d.y.size(); ++k)
-      f[Eigen::Index(k)] = (log_or_floor(r.inertial_number[d.strip[k]]) - d.log_dem[k]) / d.sigma[k];
+    Eigen::Index i = 0;
+    for (const Run& run : runs) {
+      if (run.d.y.empty()) continue;
+      continuum::ScalingParams p{run.mu_0, std::exp(x[0]), std::exp(x[1]), continuum::LocalLaw{run.mu_0}};
+      const auto r = continuum::scaling_inertial_number(*run.y_all, *run.mu_all, p);
+      for (std::size_t k = 0; k < run.d.y.size(); ++k)
+        f[i++] = (log_or_floor(r.inertial_number[run.d.strip[k]]) - run.d.log_dem[k]) / run.d.sigma[k];
+    }
     return 0;
   }
 };
 }  // namespace
 
 ScalingFit fit_scaling(const ProfileTable& dem, const ModelParams& params, const ScoreOptions& o) {
+  return fit_scaling_pooled({{&dem, nullptr, o}}, params);
+}
+
+ScalingFit fit_scaling_pooled(const std::vector<FitRun>& runs, const ModelParams& params) {
   ScalingFit out;
-  const WeightedLogData d = log_data(dem, "inertial_number", o, -1);
-  const int n = int(d.y.size());
+  ScalingFunctor f;
+  for (const FitRun& r : runs) {
+    f.runs.push_back({log_data(*r.dem, "inertial_number", r.options, -1), &r.dem->y, &r.dem->columns.at("mu").value,
+                      r.options.mu_s});
+    f.n += int(f.runs.back().d.y.size());
+  }
+  const int n = f.n;
   out.A_s.points = out.B_s.points = n;
   if (n < 3) {
     out.A_s.status = out.B_s.status = "fewer than 3 sub-yield strips with I > 0";
     return out;
   }
-  ScalingFunctor f(d, dem.y, dem.columns.at("mu").value, params.mu_s);
   Eigen::NumericalDiff<ScalingFunctor> numeric(f);
   Eigen::LevenbergMarquardt<Eigen::NumericalDiff<ScalingFunctor>> lm(numeric);
   Eigen::VectorXd x(2);

@@ -8,6 +8,7 @@
 //     scored sub-yield strips; errors from (J^T J)^-1 chi^2 / dof.
 // mu_s and b come from PS runs (dem/local_law_fit.h, `nlgran fit-local`).
 #include <string>
+#include <vector>
 
 #include "compare/score.h"
 #include "continuum/model.h"
@@ -33,5 +34,19 @@ ParameterFit fit_model_parameter(const ProfileTable& dem, const continuum::RunSt
                                  const continuum::ModelSpec& spec, const ScoreOptions& options);
 
 ScalingFit fit_scaling(const ProfileTable& dem, const ModelParams& params, const ScoreOptions& options);
+
+/// One run of a pooled fit: its profiles, its stress on the model grid (not needed by the scaling
+/// fit) and its scoring options (wall margin, mu_s).
+struct FitRun {
+  const ProfileTable* dem;
+  const continuum::RunStress* stress;
+  ScoreOptions options;
+};
+
+/// One value of the parameter for several runs: the sum of their chi^2 minimised (the study's
+/// fits over all walled flows, and leave-one-out scores).
+ParameterFit fit_model_parameter_pooled(const std::vector<FitRun>& runs, const ModelParams& params,
+                                        const continuum::ModelSpec& spec);
+ScalingFit fit_scaling_pooled(const std::vector<FitRun>& runs, const ModelParams& params);
 
 }  // namespace nlgran::compare

@@ -43,12 +43,23 @@ JsonWriter& JsonWriter::begin_object(const std::string& k) {
   return *this;
 }
 
-JsonWriter& JsonWriter::end_object() {
+JsonWriter& JsonWriter::begin_array(const std::string& k) {
+  key(k);
+  out_ += "[";
+  first_.push_back(true);
+  ++depth_;
+  return *this;
+}
+
+JsonWriter& JsonWriter::end_object() { return close('}'); }
+JsonWriter& JsonWriter::end_array() { return close(']'); }
+
+JsonWriter& JsonWriter::close(char bracket) {
   --depth_;
   const bool empty = first_.back();
   first_.pop_back();
   if (!empty) out_ += "\n" + std::string(std::size_t(2 * depth_), ' ');
-  out_ += "}";
+  out_ += bracket;
   return *this;
 }
 

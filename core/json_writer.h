@@ -1,5 +1,5 @@
 #pragma once
-// A minimal JSON writer for reports (objects, numbers, strings, booleans); non-finite numbers become null.
+// A minimal JSON writer for reports (objects, arrays, numbers, strings, booleans); non-finite numbers become null.
 #include <string>
 #include <vector>
 
@@ -9,6 +9,9 @@ class JsonWriter {
  public:
   JsonWriter& begin_object(const std::string& key = "");
   JsonWriter& end_object();
+  /// An array of objects or values: inside it, pass an empty key (begin_object(), value("", v)).
+  JsonWriter& begin_array(const std::string& key = "");
+  JsonWriter& end_array();
   JsonWriter& value(const std::string& key, double v);
   JsonWriter& value(const std::string& key, const std::string& v);
   JsonWriter& value(const std::string& key, long long v);
@@ -18,6 +21,7 @@ class JsonWriter {
 
  private:
   void key(const std::string& k);
+  JsonWriter& close(char bracket);
   static std::string quote(const std::string& s);
   static std::string number(double v);
   std::string out_;

@@ -150,6 +150,7 @@ RunFile read_run_file(const std::string& path) {
                      "\")");
   out.geometry = f.read_string_attribute("geometry");
   out.scene_text = f.read_string_attribute("scene");
+  if (f.has_attribute("version")) out.version = f.read_string_attribute("version");
   RunData& d = out.data;
   {
     h5::Handle r = f.open_group("run");

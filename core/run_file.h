@@ -31,6 +31,7 @@ struct RunFile {
   std::string path;
   std::string geometry;
   std::string scene_text;
+  std::string version;  ///< of the program that wrote it
   RunData data;
 };
 

@@ -1,0 +1,112 @@
+#pragma once
+// The study across flows (`nlgran study`): the local law fitted once on the plane-shear runs, every
+// other run compared with that law, the model parameters fitted once over all walled flows and
+// each flow scored with parameters fitted on the others (leave one out), one point per strip of
+// every flow for the figures, and the study's findings as claims with verdicts.
+//
+// Kharel & Rognon, "Shear-induced diffusion in non-local granular flows": the claims and the
+// numbers they quote are listed in claims(); each claim says its tolerance in its note.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "compare/compare_run.h"
+#include "continuum/run_stress.h"
+#include "core/run_data.h"
+#include "core/scene.h"
+#include "dem/local_law_fit.h"
+
+namespace nlgran::compare {
+
+struct StudyOptions {
+  int cells = 400;           ///< model grid
+  double wall_margin = 2.0;  ///< d: strips nearer a wall are not scored
+  /// MSD-based quantities (D, onset, caging) are quoted for strips whose strain over the
+  /// measurement, |shear rate| T, reaches this: below it the MSD has no diffusive window.
+  double min_strain = 1.0;
+  int bootstrap = 400;       ///< resamples of the strips for the errors of pooled scores
+};
+
+struct StudyRun {
+  std::string name;  ///< the scene file's stem
+  Scene scene;       ///< as read; its [model] local law is replaced by the fitted one for the comparison
+  RunData data;
+};
+
+/// One strip of one non-PS flow, with what the figures and claims need.
+struct StripPoint {
+  int flow = 0;  ///< index into StudyResult::flows
+  std::size_t strip = 0;
+  double y = 0, mu = 0, mu_err = 0, I = 0, I_err = 0, D = 0, D_err = 0, dv = 0, sigma_yy = 0, shear_rate = 0;
+  double vx = 0, phi = 0;
+  double strain = 0;         ///< |shear rate| x measured time
+  double y0_distance = NAN;  ///< |y - y_0| to the nearest yield point (NaN: none)
+  double onset_strain = NAN, msd_at_onset = NAN, alpha_min = NAN;
+  bool above = false, scored = false, quoted = false, caged = false;
+};
+
+struct Claim {
+  std::string id, paper;  ///< paper: the finding as the study states it
+  double paper_value = NAN, ours = NAN, err = NAN;
+  std::string verdict, note;  ///< reproduced | partly | not reproduced | not measured; the tolerance used
+};
+
+/// A score pooled over flows with a bootstrap error (strips resampled with replacement).
+struct PooledScore {
+  std::string model, quantity, layer;  ///< e.g. scaling@paper, I, below
+  double rms = NAN, err = NAN;
+  int strips = 0;
+};
+
+struct StudyFlow {
+  std::string name, geometry;
+  const StudyRun* run = nullptr;
+  Scene scene;  ///< with the fitted local law
+  CompareResult compare;
+  std::optional<continuum::RunStress> stress;  ///< the measured stress on the model grid
+  std::vector<double> yield_points;
+  /// Each fitted parameter (ngf A, gradient nu, scaling A_s and B_s) fitted on the other flows,
+  /// and the scores of this flow with them.
+  std::vector<std::pair<std::string, double>> left_out_parameters;
+  std::vector<ModelScore> left_out_scores;
+  std::vector<ModelPrediction> left_out_predictions;  ///< dem-stress, parameters from the other flows
+  ModelPrediction scaling_paper;                      ///< scaling with the study's A_s = 0.002, B_s = 0.03
+};
+
+struct StudyResult {
+  StudyOptions options;
+  // the local law from the PS runs
+  std::vector<const StudyRun*> ps_runs;
+  std::vector<dem::LocalLawPoint> ps_points;
+  dem::LocalLawFit linear;
+  dem::JopLawFit jop;
+  bool use_jop = false;
+  ModelParams law;  ///< the law the comparisons use (the smaller chi2/dof of the two)
+  bool have_law = false;
+  std::string law_note;
+  std::vector<StudyFlow> flows;  ///< every non-PS run
+  std::vector<StripPoint> strips;
+  ScalingFit scaling_pooled;
+  std::vector<CompareResult::ModelFit> pooled_fits;  ///< ngf A, gradient nu over all walled flows
+  std::vector<PooledScore> pooled_scores;
+  /// The predictions scored over all flows: every model on the measured stress (the scene's
+  /// parameters with the fitted local law), with parameters fitted on the other flows (name@others)
+  /// and scaling@paper; `honest` the ones that use nothing of a flow but its stress.
+  std::vector<std::string> variants, honest_variants;
+  /// "model X beats model Y" on the pooled sub-yield I score: fraction of bootstrap resamples in
+  /// which X's RMS is below Y's, for every ordered pair.
+  struct Beats {
+    std::string x, y;
+    double confidence = NAN;
+  };
+  std::vector<Beats> beats;
+  std::vector<Claim> claims;
+};
+
+/// A flow's prediction by variant name (nullptr if it has none).
+const ModelPrediction* flow_prediction(const StudyFlow& flow, const std::string& variant);
+
+/// Throws InputError naming the run when a run lacks what the study needs.
+StudyResult analyse_study(const std::vector<StudyRun>& runs, const StudyOptions& options);
+
+}  // namespace nlgran::compare
