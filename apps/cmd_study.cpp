@@ -367,7 +367,9 @@ int study_command(const StudyCliOptions& o) {
   }
   compare::StudyOptions options;
   options.min_strain = o.min_strain;
-  const compare::StudyResult result = compare::analyse_study(runs, options);
+  compare::StudyResult result = compare::analyse_study(runs, options);
+  if (!o.quiet) std::printf("sensitivity: the study again with P = mean pressure and wall margins of 1 and 4 d\n");
+  result.sensitivity = compare::sensitivity(runs, result);
   const StudyOutput written = write_study(o.output, result, runs, info);
   if (!o.quiet) {
     std::printf("\nstudy: %s (and %s); %zu figures in %s/figures\n", written.markdown.c_str(), written.json.c_str(),

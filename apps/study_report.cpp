@@ -249,7 +249,7 @@ void draw_figures(Figures& F, const StudyResult& r, const std::vector<compare::S
         d << "\n\n";
         ++blocks;
       }
-      const std::string file = "fig2bc_msd_" + flow.name + ".dat";
+      const std::string file = "fig2bc_msd_walled_" + flow.name + ".dat";
       F.data(file, d.str());
       g << "  set logscale xy\n  set xlabel 't / t_i'\n  set ylabel 'MSD / d^2'\n  set title '" << flow.name << "'\n"
         << palette_mu(mu_s, mu_hi) << "  plot '" << file << "' using 1:2:3 with lines lw 1.2 lc palette notitle\n";
@@ -511,6 +511,13 @@ StudyOutput write_study(const std::string& dir, const StudyResult& r, const std:
   j.begin_array("beats");
   for (const auto& b : r.beats) j.begin_object().value("model", b.x).value("over", b.y).value("confidence", b.confidence).end_object();
   j.end_array();
+  j.begin_array("sensitivity");
+  for (const auto& row : r.sensitivity) {
+    j.begin_object().value("variant", row.variant);
+    for (const auto& [k, v] : row.values) j.value(k, v);
+    j.end_object();
+  }
+  j.end_array();
   j.begin_object("flows");
   for (const auto& f : r.flows) {
     j.begin_object(f.name);
@@ -597,6 +604,25 @@ StudyOutput write_study(const std::string& dir, const StudyResult& r, const std:
      << fmt(r.scaling_pooled.A_s.chi2_per_dof, "%.2f") << " | " << r.scaling_pooled.A_s.points << " |\n";
   md << "| B_s | scaling | " << fmt(r.scaling_pooled.B_s.value, "%.4g") << " | " << fmt(r.scaling_pooled.B_s.err, "%.2g") << " | "
      << fmt(r.scaling_pooled.B_s.chi2_per_dof, "%.2f") << " | " << r.scaling_pooled.B_s.points << " |\n";
+  if (!r.sensitivity.empty()) {
+    md << "\n## Sensitivity\n\nThe study redone with one choice changed (the strip width and the statics' box height "
+          "are fixed by the runs; changing them means running again).\n\n| quantity |";
+    for (const auto& row : r.sensitivity) md << " " << row.variant << " |";
+    md << "\n|---|";
+    for (std::size_t k = 0; k < r.sensitivity.size(); ++k) md << "---|";
+    md << "\n";
+    for (std::size_t q = 0; q < r.sensitivity.front().values.size(); ++q) {
+      const std::string& name = r.sensitivity.front().values[q].first;
+      md << "| " << name << " |";
+      for (const auto& row : r.sensitivity) {
+        double v = NAN;
+        for (const auto& [k, x] : row.values)
+          if (k == name) v = x;
+        md << " " << fmt(v, "%.4g") << " |";
+      }
+      md << "\n";
+    }
+  }
   md << "\n## Runs\n\n| scene | geometry | grains | simulated t | wall time (s) | threads | steady | report |\n|---|---|---|---|---|---|---|---|\n";
   for (const auto& i : info) {
     const auto* run = run_of(i.name);

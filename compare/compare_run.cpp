@@ -21,7 +21,7 @@ double median_relative_error(const ProfileTable& p, const std::string& name, con
 }  // namespace
 
 CompareResult compare_run(const RunData& run, const Scene& scene, const std::vector<std::string>& models,
-                          bool with_statics, int cells) {
+                          bool with_statics, int cells, double wall_margin) {
   const ProfileTable& dem = run.profiles;
   if (dem.y.empty()) throw std::invalid_argument("missing dataset /profiles/y");
   for (const char* key : {"mu", "inertial_number", "diffusivity", "sigma_xy", "sigma_yy", "shear_rate", "dv", "caged"})
@@ -31,6 +31,7 @@ CompareResult compare_run(const RunData& run, const Scene& scene, const std::vec
       throw std::invalid_argument(std::string("missing dataset /profiles/") + key + "_err");
   CompareResult out;
   out.options.mu_s = scene.model.mu_s;
+  out.options.wall_margin = wall_margin;
   out.options.walled = scene.geometry != Geometry::plane_shear;
   const continuum::RunStress rs = continuum::stress_of_run(dem, out.options.walled, cells);
   for (const auto& name : models) {

@@ -43,7 +43,8 @@ struct CompareResult {
 };
 
 /// Throws std::invalid_argument naming a missing dataset.
+/// `wall_margin`: strips nearer a wall than this (d) are not scored.
 CompareResult compare_run(const RunData& run, const Scene& scene, const std::vector<std::string>& models,
-                          bool with_statics, int cells);
+                          bool with_statics, int cells, double wall_margin = 2.0);
 
 }  // namespace nlgran::compare

@@ -220,7 +220,7 @@ StudyResult analyse_study(const std::vector<StudyRun>& runs, const StudyOptions&
       m.I_0 = out.law.I_0;
     }
     try {
-      f.compare = compare_run(r.data, f.scene, models, true, options.cells);
+      f.compare = compare_run(r.data, f.scene, models, true, options.cells, options.wall_margin);
       f.stress.emplace(continuum::stress_of_run(r.data.profiles, true, options.cells));
     } catch (const std::invalid_argument& e) {
       throw InputError(r.name + ": " + e.what());
@@ -421,7 +421,7 @@ StudyResult analyse_study(const std::vector<StudyRun>& runs, const StudyOptions&
     (s.above ? above_scored : below_scored).push_back(&s);
     if (s.quoted) (s.above ? above_quoted : below_quoted).push_back(&s);
   }
-  const std::string quoted_note = "strips more than " + num(out.flows.empty() ? 2.0 : out.flows[0].compare.options.wall_margin) +
+  const std::string quoted_note = "strips more than " + num(options.wall_margin) +
                                   " d from the walls with a strain |shear rate| T >= " + num(options.min_strain) +
                                   " over the measurement";
   {
@@ -624,6 +624,69 @@ StudyResult analyse_study(const std::vector<StudyRun>& runs, const StudyOptions&
     out.claims.push_back(c);
   }
   return out;
+}
+
+RunData with_mean_pressure(const RunData& data) {
+  RunData out = data;
+  const auto recompute = [](double sxx, double syy, double sxy, double rate, double& p, double& mu, double& I) {
+    p = 0.5 * (sxx + syy);
+    mu = p > 0 ? std::fabs(sxy) / p : kNaN;
+    I = p > 0 ? std::fabs(rate) / std::sqrt(p) : kNaN;  // d = rho = 1
+  };
+  auto& c = out.profiles.columns;
+  if (c.count("sigma_xx") && c.count("sigma_yy") && c.count("sigma_xy") && c.count("shear_rate"))
+    for (std::size_t k = 0; k < out.profiles.y.size(); ++k) {
+      const double syy = c["sigma_yy"].value[k];
+      double p, mu, I;
+      recompute(c["sigma_xx"].value[k], syy, c["sigma_xy"].value[k], c["shear_rate"].value[k], p, mu, I);
+      const double scale = syy > 0 ? p / syy : kNaN;  // relative errors kept
+      c["sigma_yy"].value[k] = p, c["sigma_yy"].err[k] *= scale;
+      if (c["mu"].value[k] > 0) c["mu"].err[k] *= mu / c["mu"].value[k];
+      c["mu"].value[k] = mu;
+      if (c["inertial_number"].value[k] > 0) c["inertial_number"].err[k] *= I / c["inertial_number"].value[k];
+      c["inertial_number"].value[k] = I;
+    }
+  auto& b = out.bulk;
+  if (b.count("sigma_xx") && b.count("sigma_yy") && b.count("sigma_xy") && b.count("shear_rate")) {
+    double p, mu, I;
+    recompute(b["sigma_xx"].value, b["sigma_yy"].value, b["sigma_xy"].value, b["shear_rate"].value, p, mu, I);
+    if (b["mu"].value > 0) b["mu"].err *= mu / b["mu"].value;
+    if (b["inertial_number"].value > 0) b["inertial_number"].err *= I / b["inertial_number"].value;
+    b["mu"].value = mu, b["inertial_number"].value = I, b["sigma_yy"].value = p;
+  }
+  return out;
+}
+
+std::vector<SensitivityRow> sensitivity(const std::vector<StudyRun>& runs, const StudyResult& baseline) {
+  const auto row = [](const std::string& name, const StudyResult& r) {
+    SensitivityRow out{name, {}};
+    out.values.push_back({"mu_s", r.linear.mu_s});
+    out.values.push_back({"b", r.linear.b});
+    for (const auto& f : r.pooled_fits) out.values.push_back({f.key, f.fit.ok ? f.fit.value : kNaN});
+    out.values.push_back({"A_s", r.scaling_pooled.A_s.ok ? r.scaling_pooled.A_s.value : kNaN});
+    out.values.push_back({"B_s", r.scaling_pooled.B_s.ok ? r.scaling_pooled.B_s.value : kNaN});
+    for (const char* id : {"creep_below_yield", "D_over_d2_shear_rate", "D_over_dv_d_above", "prediction_I_below_yield"})
+      for (const auto& c : r.claims)
+        if (c.id == id) out.values.push_back({id, c.ours});
+    for (const auto& s : r.pooled_scores)
+      if (s.quantity == "I" && s.layer == "below" && s.model.find("@others") != std::string::npos)
+        out.values.push_back({s.model + " I below", s.rms});
+    return out;
+  };
+  std::vector<SensitivityRow> rows = {row("baseline (P = sigma_yy, wall margin " + num(baseline.options.wall_margin) + " d)", baseline)};
+  StudyOptions o = baseline.options;
+  o.bootstrap = 0;  // scores only
+  {
+    std::vector<StudyRun> mean = runs;
+    for (auto& r : mean) r.data = with_mean_pressure(r.data);
+    rows.push_back(row("P = (sigma_xx + sigma_yy) / 2", analyse_study(mean, o)));
+  }
+  for (double margin : {1.0, 4.0}) {
+    StudyOptions m = o;
+    m.wall_margin = margin;
+    rows.push_back(row("wall margin " + num(margin) + " d", analyse_study(runs, m)));
+  }
+  return rows;
 }
 
 }  // namespace nlgran::compare

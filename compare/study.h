@@ -27,6 +27,12 @@ struct StudyOptions {
   int bootstrap = 400;       ///< resamples of the strips for the errors of pooled scores
 };
 
+/// One row of the sensitivity table: the study redone with one choice changed.
+struct SensitivityRow {
+  std::string variant;
+  std::vector<std::pair<std::string, double>> values;  ///< fits, claims and scores by name
+};
+
 struct StudyRun {
   std::string name;  ///< the scene file's stem
   Scene scene;       ///< as read; its [model] local law is replaced by the fitted one for the comparison
@@ -101,6 +107,7 @@ struct StudyResult {
   };
   std::vector<Beats> beats;
   std::vector<Claim> claims;
+  std::vector<SensitivityRow> sensitivity;  ///< filled by sensitivity()
 };
 
 /// A flow's prediction by variant name (nullptr if it has none).
@@ -108,5 +115,13 @@ const ModelPrediction* flow_prediction(const StudyFlow& flow, const std::string&
 
 /// Throws InputError naming the run when a run lacks what the study needs.
 StudyResult analyse_study(const std::vector<StudyRun>& runs, const StudyOptions& options);
+
+/// The run with the mean pressure (sigma_xx + sigma_yy) / 2 in place of sigma_yy: mu, I and
+/// sigma_yy of its profiles (and PS bulk) recomputed from it.
+RunData with_mean_pressure(const RunData& data);
+
+/// The study redone with P = mean pressure, and with wall margins of 1 and 4 d: the fitted
+/// parameters, the key claims and the leave-one-out sub-yield scores of each, beside the baseline.
+std::vector<SensitivityRow> sensitivity(const std::vector<StudyRun>& runs, const StudyResult& baseline);
 
 }  // namespace nlgran::compare

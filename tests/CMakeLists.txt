@@ -89,3 +89,11 @@ add_test(NAME validation_inclined_plane
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/validation/inclined_hstop.py $<TARGET_FILE:nlgran>
                  ${CMAKE_BINARY_DIR}/validation/inclined 19 21 24)
 set_tests_properties(validation_inclined_plane PROPERTIES LABELS validation TIMEOUT 7200)
+
+# nlgran study: the tiny set (runs, reuse, resume, refusal, every claim and figure; ~40 s)
+add_test(NAME study_tiny COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study_tiny.sh $<TARGET_FILE:nlgran>)
+set_tests_properties(study_tiny PROPERTIES TIMEOUT 600)
+# ... and scenes/study-quick (every geometry; ctest -L validation)
+add_test(NAME validation_study_quick
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/validation/study_quick.sh $<TARGET_FILE:nlgran> ${CMAKE_BINARY_DIR}/validation/study-quick)
+set_tests_properties(validation_study_quick PROPERTIES LABELS validation TIMEOUT 3600)
