@@ -69,7 +69,7 @@ class Figures {
   Figures(std::string dir) : dir_(std::move(dir)) { ensure_directory(dir_); }
   void data(const std::string& file, const std::string& text) { write_text_file(dir_ + "/" + file, "figure data", text); }
   void add(const std::string& name, const std::string& title, const std::string& caption, const std::string& body,
-           int w = 900, int h = 650) {
+           int w = 1150, int h = 650) {
     write_text_file(dir_ + "/" + name + ".gp", "figure script", script(name, body, w, h));
     plotted_ = run_gnuplot(dir_, name) && plotted_;
     list_.push_back({name, title, caption});
@@ -405,6 +405,35 @@ void draw_figures(Figures& F, const StudyResult& r, const std::vector<compare::S
             ". Zhang & Kamrin (PRL 118, 058001) find g d / dv a function of phi alone.",
         "  set logscale xy\n  set xlabel 'dv t_i / d'\n  set ylabel 'g t_i = |shear rate| t_i / mu'\n  set key outside right\n  plot " +
             flow_clauses(r, "fluidity_dv.dat", "1:2") + "\n");
+  // ---- beyond the study: the steady ngf equation on the measured fluidity
+  {
+    std::ostringstream d;
+    d << "# strips (blocks: 2k = flow k above yield, 2k+1 below): |mu - mu_s| (1 - g_loc / g), d^2 g'' / g, y\n";
+    for (std::size_t f = 0; f < r.flows.size(); ++f)
+      for (int below = 0; below < 2; ++below) {
+        d << "# " << r.flows[f].name << (below ? " below yield\n" : " above yield\n");
+        int n = 0;
+        for (const auto& q : r.fluidity)
+          if (q.flow == int(f) && q.above != bool(below)) d << dat(q.drive) << ' ' << dat(q.curvature) << ' ' << dat(q.y) << '\n', ++n;
+        if (!n) d << "NaN NaN NaN\n";
+        d << "\n\n";
+      }
+    F.data("ngf_fluidity_residual.dat", d.str());
+    std::string body = "  set xlabel '|mu - mu_s| (1 - g_loc / g)'\n  set ylabel 'd^2 g″ / g (measured g = |shear rate| / mu)'\n"
+                       "  set key outside right\n  set xzeroaxis\n  set yzeroaxis\n  plot " +
+                       flow_clauses(r, "ngf_fluidity_residual.dat", "1:2");
+    for (const auto& f : r.pooled_fits)
+      if (f.key == "A" && f.fit.ok)
+        body += ", \\\n    x / " + dat(f.fit.value * f.fit.value) + " lw 2 lc rgb 'black' title 'ngf with A = " + fmt(f.fit.value) +
+                " (fitted on I over all flows)'";
+    if (std::isfinite(r.A_from_fluidity))
+      body += ", \\\n    x / " + dat(r.A_from_fluidity * r.A_from_fluidity) + " lw 2 dt 2 lc rgb 'gray40' title 'slope of these points: A = " +
+              fmt(r.A_from_fluidity) + "'";
+    F.add("ngf_fluidity_residual", "The steady ngf equation on the measured fluidity",
+          "Each scored strip: the two sides of A^2 d^2 g'' = |mu - mu_s| (g - g_loc) divided by g, with g = |shear rate| / mu measured and g'' by central differences over the strips; "
+          "ngf puts the points on a line of slope 1 / A^2 through the origin. " + kFilledOpen + ".",
+          body + "\n");
+  }
   (void)runs;
 }
 
@@ -502,6 +531,8 @@ StudyOutput write_study(const std::string& dir, const StudyResult& r, const std:
     j.begin_object(p == &r.scaling_pooled.A_s ? "scaling_A" : "scaling_B").value("model", std::string("scaling"))
         .value("value", p->value).value("err", p->err).value("chi2_per_dof", p->chi2_per_dof)
         .value("points", (long long)p->points).value("status", p->status).end_object();
+  j.begin_object("A_from_fluidity").value("value", r.A_from_fluidity).value("err", r.A_from_fluidity_err)
+      .value("points", (long long)r.fluidity.size()).end_object();
   j.end_object();
   j.begin_array("pooled_scores");
   for (const auto& s : r.pooled_scores)
@@ -600,6 +631,8 @@ StudyOutput write_study(const std::string& dir, const StudyResult& r, const std:
   for (const auto& f : r.pooled_fits)
     md << "| " << f.key << " | " << f.model << " | " << fmt(f.fit.value, "%.4g") << " | " << fmt(f.fit.err, "%.2g") << " | "
        << fmt(f.fit.chi2_per_dof, "%.2f") << " | " << f.fit.points << " |\n";
+  md << "| A from the ngf equation on the measured g (no solve) | ngf | " << fmt(r.A_from_fluidity, "%.4g") << " | "
+     << fmt(r.A_from_fluidity_err, "%.2g") << " | – | " << r.fluidity.size() << " |\n";
   md << "| A_s | scaling | " << fmt(r.scaling_pooled.A_s.value, "%.4g") << " | " << fmt(r.scaling_pooled.A_s.err, "%.2g") << " | "
      << fmt(r.scaling_pooled.A_s.chi2_per_dof, "%.2f") << " | " << r.scaling_pooled.A_s.points << " |\n";
   md << "| B_s | scaling | " << fmt(r.scaling_pooled.B_s.value, "%.4g") << " | " << fmt(r.scaling_pooled.B_s.err, "%.2g") << " | "

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "continuum/local_law.h"
 #include "continuum/model.h"
 #include "continuum/predict.h"
 #include "continuum/scaling_model.h"
@@ -387,6 +388,41 @@ StudyResult analyse_study(const std::vector<StudyRun>& runs, const StudyOptions&
             for (std::size_t k = 0; k < boot[a].size(); ++k) wins += boot[a][k] < boot[b][k];
             out.beats.push_back({variants[a], variants[b], double(wins) / double(boot[a].size())});
           }
+    }
+  }
+
+  // ---- the ngf equation on the measured fluidity
+  {
+    const continuum::LocalLaw law = continuum::local_law_of(out.law);
+    for (std::size_t fi = 0; fi < out.flows.size(); ++fi) {
+      const ProfileTable& p = out.flows[fi].run->data.profiles;
+      const auto& mu = p.columns.at("mu").value;
+      const auto& rate = p.columns.at("shear_rate").value;
+      const auto& syy = p.columns.at("sigma_yy").value;
+      const auto scored = scored_strips(p, out.flows[fi].compare.options);
+      if (p.y.size() < 3) continue;
+      const double h = p.y[1] - p.y[0];
+      const auto g = [&](std::size_t k) { return mu[k] > 0 ? std::fabs(rate[k]) / mu[k] : kNaN; };
+      for (std::size_t k : scored) {
+        if (k == 0 || k + 1 >= p.y.size()) continue;
+        const double g0 = g(k), gm = g(k - 1), gp = g(k + 1);
+        if (!(g0 > 0) || !std::isfinite(gm) || !std::isfinite(gp)) continue;
+        const double curvature = (gp - 2 * g0 + gm) / (h * h) / g0;  // d = 1
+        const double gloc = law.fluidity(mu[k], syy[k]);
+        const double drive = std::fabs(mu[k] - law.mu_s) * (1 - gloc / g0);
+        out.fluidity.push_back({int(fi), p.y[k], curvature, drive, mu[k] > law.mu_s});
+      }
+    }
+    // slope through the origin, with its error from the scatter
+    double sxy = 0, sxx = 0;
+    for (const auto& q : out.fluidity) sxy += q.drive * q.curvature, sxx += q.drive * q.drive;
+    if (out.fluidity.size() >= 3 && sxx > 0 && sxy > 0) {
+      const double slope = sxy / sxx;
+      double r2 = 0;
+      for (const auto& q : out.fluidity) r2 += std::pow(q.curvature - slope * q.drive, 2);
+      const double slope_err = std::sqrt(r2 / double(out.fluidity.size() - 1) / sxx);
+      out.A_from_fluidity = 1 / std::sqrt(slope);
+      out.A_from_fluidity_err = 0.5 * out.A_from_fluidity * slope_err / slope;
     }
   }
 

@@ -106,6 +106,16 @@ struct StudyResult {
     double confidence = NAN;
   };
   std::vector<Beats> beats;
+  /// The steady ngf equation on the measured fluidity g = |shear rate| / mu, strip by strip:
+  /// d^2 g'' / g (central differences) against |mu - mu_s| (1 - g_loc / g); ngf says they are
+  /// proportional with slope 1 / A^2. A read from that slope needs no solve and no fitted field.
+  struct FluidityPoint {
+    int flow = 0;
+    double y = 0, curvature = 0, drive = 0;  ///< d^2 g'' / g, |mu - mu_s| (1 - g_loc / g)
+    bool above = false;
+  };
+  std::vector<FluidityPoint> fluidity;
+  double A_from_fluidity = NAN, A_from_fluidity_err = NAN;
   std::vector<Claim> claims;
   std::vector<SensitivityRow> sensitivity;  ///< filled by sensitivity()
 };

@@ -13,7 +13,7 @@ CLAIMS = ["local_law_mu_s", "local_law_b", "creep_below_yield", "caging_below_yi
           "prediction_I_below_yield", "prediction_D_below_yield"]
 FIGURES = ["fig1b_mu_I", "fig1df_I_y", "fig2a_msd_ps", "fig2bc_msd_walled", "fig2d_msd_strain", "fig3a_D_dv",
            "fig3b_dv_I", "fig3c_D_shear", "fig4a_mu_I", "fig4b_y0_I", "fig4c_collapse", "fig5_predictions",
-           "fluidity_dv"]
+           "fluidity_dv", "ngf_fluidity_residual"]
 VERDICTS = {"reproduced", "partly", "not reproduced", "not measured"}
 bad = []
 study = json.load(open(os.path.join(out, "study.json")))
