@@ -591,15 +591,17 @@ StudyOutput write_study(const std::string& dir, const StudyResult& r, const std:
   md << "## Models over all flows\n\nRMS of log10(model / DEM) over the scored strips of every flow, weighted by the "
         "DEM error bars, ± its bootstrap error (strips resampled). `@others`: each flow predicted with the parameters "
         "fitted on the other flows (leave one out); no suffix: the scene's parameters with the fitted local law; "
-        "`scaling@paper`: A_s = 0.002, B_s = 0.03.\n\n";
-  md << "| model | I below yield | I above | D below | D above |\n|---|---|---|---|---|\n";
+        "`scaling@paper`: A_s = 0.002, B_s = 0.03. vx: RMS of (model - DEM) / (the flow's range of vx) over its scored "
+        "strips, the model's velocity integrated from the lowest scored strip where it is given the DEM's (no model "
+        "predicts phi(y), so it is not scored).\n\n";
+  md << "| model | I below yield | I above | D below | D above | vx (all strips) |\n|---|---|---|---|---|---|\n";
   std::vector<std::string> names;
   for (const auto& s : r.pooled_scores)
     if (std::find(names.begin(), names.end(), s.model) == names.end()) names.push_back(s.model);
   for (const auto& m : names) {
     md << "| " << m;
-    for (const char* key : {"I below", "I above", "D below", "D above"}) {
-      const std::string q(1, key[0]), layer(key + 2);
+    for (const char* key : {"I below", "I above", "D below", "D above", "vx all"}) {
+      const std::string text(key), q = text.substr(0, text.find(' ')), layer = text.substr(text.find(' ') + 1);
       for (const auto& s : r.pooled_scores)
         if (s.model == m && s.quantity == q && s.layer == layer)
           md << " | " << fmt(s.rms, "%.3f") << " ± " << fmt(s.err, "%.3f") << " (" << s.strips << ")";

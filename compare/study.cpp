@@ -389,6 +389,47 @@ StudyResult analyse_study(const std::vector<StudyRun>& runs, const StudyOptions&
             out.beats.push_back({variants[a], variants[b], double(wins) / double(boot[a].size())});
           }
     }
+    // vx(y): the model's velocity (integrated from the lowest scored strip, where it is given the
+    // DEM's) against the DEM's transport velocity, relative to the flow's range of vx
+    std::vector<Residuals> res(variants.size());
+    for (std::size_t fi = 0; fi < out.flows.size(); ++fi) {
+      std::vector<const StripPoint*> fs;
+      double lo = 1e300, hi = -1e300;
+      for (const auto& s : out.strips)
+        if (s.flow == int(fi) && s.scored && std::isfinite(s.vx)) fs.push_back(&s), lo = std::min(lo, s.vx), hi = std::max(hi, s.vx);
+      if (fs.size() < 2 || !(hi > lo)) continue;
+      for (std::size_t v = 0; v < variants.size(); ++v) {
+        const ModelPrediction* p = prediction_of(out.flows[fi], variants[v]);
+        if (!p || p->vx.empty()) continue;
+        const double offset = fs.front()->vx - model_at(p->y, p->vx, fs.front()->y);
+        for (const StripPoint* s : fs) {
+          res[v].r.push_back((model_at(p->y, p->vx, s->y) + offset - s->vx) / (hi - lo));
+          res[v].w.push_back(1.0);
+        }
+      }
+    }
+    for (std::size_t v = 0; v < variants.size(); ++v) {
+      PooledScore s{variants[v], "vx", "all", kNaN, kNaN, int(res[v].r.size())};
+      const std::size_t n = res[v].r.size();
+      if (n >= 2) {
+        s.rms = weighted_rms(res[v]);
+        std::vector<double> b;
+        std::uniform_int_distribution<std::size_t> u(0, n - 1);
+        for (int k = 0; k < options.bootstrap; ++k) {
+          std::vector<std::size_t> pick(n);
+          for (auto& i : pick) i = u(rng);
+          b.push_back(weighted_rms(res[v], &pick));
+        }
+        if (b.size() > 1) {
+          double m = 0, q = 0;
+          for (double x : b) m += x;
+          m /= double(b.size());
+          for (double x : b) q += (x - m) * (x - m);
+          s.err = std::sqrt(q / double(b.size() - 1));
+        }
+      }
+      out.pooled_scores.push_back(s);
+    }
   }
 
   // ---- the ngf equation on the measured fluidity
