@@ -92,6 +92,19 @@ std::string study_key(const std::string& scene_text) {
   return b;
 }
 
+// The scene text without its seed and name lines: scenes with the same key are seeds of one flow.
+std::string flow_key(const std::string& text) {
+  std::istringstream in(text);
+  std::string out;
+  for (std::string line; std::getline(in, line);) {
+    const std::size_t a = line.find_first_not_of(" \t");
+    if (a != std::string::npos && (line.compare(a, 4, "seed") == 0 || line.compare(a, 4, "name") == 0 || line[a] == '#'))
+      continue;
+    out += line + "\n";
+  }
+  return out;
+}
+
 // Is RUN a finished run of this scene text by this version? (A damaged file is not.)
 bool finished_run(const Job& j, std::string& why) {
   if (!path_exists(j.run_path)) return false;
@@ -357,13 +370,38 @@ int study_command(const StudyCliOptions& o) {
   }
 
   // ---- the analysis of every finished run
+  // seeds of one flow (scenes that differ only in seed and name) are studied as one flow
   std::vector<compare::StudyRun> runs;
   std::vector<StudyRunInfo> info;
-  for (const Job& j : jobs) {
+  std::vector<std::string> groups;
+  std::vector<std::vector<std::size_t>> members;
+  std::vector<RunData> data(jobs.size());
+  for (std::size_t k = 0; k < jobs.size(); ++k) {
+    const Job& j = jobs[k];
     if (j.state != Job::State::finished && j.state != Job::State::done) continue;
-    RunFile r = read_run_file(j.run_path);
-    runs.push_back({j.name, j.scene, std::move(r.data)});
-    info.push_back({j.name, j.scene_path, j.run_path, j.key, j.state == Job::State::finished});
+    data[k] = read_run_file(j.run_path).data;
+    info.push_back({j.name, j.scene_path, j.run_path, j.key, j.state == Job::State::finished,
+                    geometry_key(j.scene.geometry), data[k].stats, data[k].steady, j.name});
+    const std::string g = flow_key(j.scene_text);
+    const auto it = std::find(groups.begin(), groups.end(), g);
+    if (it == groups.end()) groups.push_back(g), members.push_back({k});
+    else members[std::size_t(it - groups.begin())].push_back(k);
+  }
+  for (const auto& m : members) {
+    const Job& first = jobs[m.front()];
+    if (m.size() == 1) {
+      runs.push_back({first.name, first.scene, std::move(data[m.front()])});
+      continue;
+    }
+    std::vector<const RunData*> seeds;
+    std::string names;
+    for (std::size_t k : m) seeds.push_back(&data[k]), names += (names.empty() ? "" : ", ") + jobs[k].name;
+    if (!o.quiet) std::printf("%s: %zu seeds of one flow (%s), merged\n", first.name.c_str(), m.size(), names.c_str());
+    const std::string merged = first.name + "+" + std::to_string(m.size() - 1) + "seeds";
+    for (auto& i : info)
+      for (std::size_t k : m)
+        if (i.name == jobs[k].name) i.studied_as = merged;
+    runs.push_back({merged, first.scene, compare::merge_seeds(seeds)});
   }
   compare::StudyOptions options;
   options.min_strain = o.min_strain;

@@ -459,16 +459,11 @@ StudyOutput write_study(const std::string& dir, const StudyResult& r, const std:
     RunFile rf;
     rf.geometry = f.geometry;
     for (const auto& i : info)
-      if (i.name == f.name) rf.path = i.run_path;
+      if (i.studied_as == f.name) rf.path = i.run_path;
     rf.data = f.run->data;
     const ReportOutput rep = write_report(dir + "/reports/" + f.name, f.compare, rf, f.scene);
     out.plotted = out.plotted && rep.plotted;
   }
-  const auto run_of = [&](const std::string& name) -> const compare::StudyRun* {
-    for (const auto& x : runs)
-      if (x.name == name) return &x;
-    return nullptr;
-  };
 
   // ---- study.json
   JsonWriter j;
@@ -491,18 +486,13 @@ StudyOutput write_study(const std::string& dir, const StudyResult& r, const std:
   j.end_array();
   j.begin_array("runs");
   for (const auto& i : info) {
-    const auto* run = run_of(i.name);
     j.begin_object();
-    j.value("scene", i.scene_path).value("run", i.run_path).value("key", i.key);
-    j.value("geometry", run ? geometry_key(run->scene.geometry) : std::string());
-    if (run) {
-      j.value("wall_seconds", run->data.stats.wall_seconds);
-      j.value("grains", (long long)run->data.stats.grains);
-      j.value("simulated_time", run->data.stats.simulated_time).value("measured_time", run->data.stats.measured_time);
-      j.value("threads", (long long)run->data.stats.threads);
-      j.flag("steady", run->data.steady);
-    }
-    j.flag("reused", i.reused);
+    j.value("scene", i.scene_path).value("run", i.run_path).value("key", i.key).value("geometry", i.geometry);
+    j.value("wall_seconds", i.stats.wall_seconds);
+    j.value("grains", (long long)i.stats.grains);
+    j.value("simulated_time", i.stats.simulated_time).value("measured_time", i.stats.measured_time);
+    j.value("threads", (long long)i.stats.threads);
+    j.flag("steady", i.steady).flag("reused", i.reused).value("studied_as", i.studied_as);
     j.end_object();
   }
   j.end_array();
@@ -573,9 +563,8 @@ StudyOutput write_study(const std::string& dir, const StudyResult& r, const std:
   std::ostringstream md;
   md << "# nlgran study\n\n";
   double wall = 0;
-  long long grains = 0;
-  for (const auto& x : runs) wall += x.data.stats.wall_seconds, grains += x.data.stats.grains;
-  md << runs.size() << " runs (" << r.ps_runs.size() << " plane shear, " << r.flows.size() << " other flows), "
+  for (const auto& i : info) wall += i.stats.wall_seconds;
+  md << info.size() << " runs (studied as " << r.ps_runs.size() << " plane-shear points and " << r.flows.size() << " other flows), "
      << fmt(wall / 60, "%.1f") << " minutes of run wall time in total (summed over runs; `runs` below). "
      << "The study: Kharel & Rognon, *Shear-induced diffusion in non-local granular flows*.\n\n";
   md << "## The study's findings against ours\n\n";
@@ -660,13 +649,11 @@ StudyOutput write_study(const std::string& dir, const StudyResult& r, const std:
   }
   md << "\n## Runs\n\n| scene | geometry | grains | simulated t | wall time (s) | threads | steady | report |\n|---|---|---|---|---|---|---|---|\n";
   for (const auto& i : info) {
-    const auto* run = run_of(i.name);
-    if (!run) continue;
-    const bool flow = run->scene.geometry != Geometry::plane_shear;
-    md << "| " << i.name << " | " << geometry_key(run->scene.geometry) << " | " << run->data.stats.grains << " | "
-       << fmt(run->data.stats.simulated_time, "%.0f") << " | " << fmt(run->data.stats.wall_seconds, "%.0f") << " | "
-       << run->data.stats.threads << " | " << (run->data.steady ? "yes" : "**no**") << " | "
-       << (flow ? "[report](reports/" + i.name + "/report.md)" : "–") << " |\n";
+    const bool flow = i.geometry != "plane_shear";
+    md << "| " << i.name << " | " << i.geometry << " | " << i.stats.grains << " | " << fmt(i.stats.simulated_time, "%.0f")
+       << " | " << fmt(i.stats.wall_seconds, "%.0f") << " | " << i.stats.threads << " | " << (i.steady ? "yes" : "**no**")
+       << " | " << (flow ? "[report](reports/" + i.studied_as + "/report.md)" : "–")
+       << (i.studied_as != i.name ? " (seeds merged as " + i.studied_as + ")" : "") << " |\n";
   }
   md << "\n## Figures\n\n";
   for (const auto& f : F.list())

@@ -6,12 +6,17 @@
 #include <vector>
 
 #include "compare/study.h"
+#include "core/run_data.h"
 
 namespace nlgran::apps {
 
 struct StudyRunInfo {
   std::string name, scene_path, run_path, key;
   bool reused = false;  ///< finished before this invocation
+  std::string geometry;
+  RunStats stats;
+  bool steady = true;
+  std::string studied_as;  ///< the flow (or merged seeds) it is part of
 };
 
 struct StudyOutput {

@@ -703,6 +703,80 @@ StudyResult analyse_study(const std::vector<StudyRun>& runs, const StudyOptions&
   return out;
 }
 
+namespace {
+// mean and error of one value over seeds
+ScalarWithError over_seeds(const std::vector<double>& v, const std::vector<double>& e) {
+  const double n = double(v.size());
+  double m = 0, q = 0, ee = 0;
+  for (double x : v) m += x;
+  m /= n;
+  for (double x : v) q += (x - m) * (x - m);
+  for (double x : e) ee += std::isfinite(x) ? x * x : 0;
+  const double scatter = v.size() > 1 ? std::sqrt(q / (n - 1) / n) : kNaN;
+  const double blocks = std::sqrt(ee) / n;
+  if (v.size() == 1) return {m, e.empty() ? kNaN : e[0]};
+  return {m, v.size() == 2 ? std::max(scatter, blocks) : scatter};
+}
+}  // namespace
+
+RunData merge_seeds(const std::vector<const RunData*>& seeds) {
+  if (seeds.empty()) throw std::invalid_argument("merge_seeds: no runs");
+  RunData out = *seeds.front();
+  if (seeds.size() == 1) return out;
+  std::size_t strips = out.profiles.y.size();
+  for (const RunData* r : seeds) {
+    strips = std::min(strips, r->profiles.y.size());
+    if (r->msd.t.size() != out.msd.t.size()) throw InputError("seeds of one flow with different MSD lags");
+  }
+  out.profiles.y.resize(strips);
+  for (auto& [name, col] : out.profiles.columns) {
+    col.value.resize(strips), col.err.resize(strips), col.count.resize(strips);
+    for (std::size_t k = 0; k < strips; ++k) {
+      std::vector<double> v, e;
+      std::int64_t count = 0;
+      for (const RunData* r : seeds) {
+        auto it = r->profiles.columns.find(name);
+        if (it == r->profiles.columns.end() || !std::isfinite(it->second.value[k])) continue;
+        v.push_back(it->second.value[k]);
+        e.push_back(k < it->second.err.size() ? it->second.err[k] : kNaN);
+        count += k < it->second.count.size() ? it->second.count[k] : 0;
+      }
+      const ScalarWithError m = v.empty() ? ScalarWithError{kNaN, kNaN} : over_seeds(v, e);
+      col.value[k] = m.value, col.err[k] = m.err, col.count[k] = count;
+    }
+  }
+  const std::size_t lags = out.msd.t.size();
+  out.msd.strips = int(std::min<std::size_t>(std::size_t(out.msd.strips), strips));
+  const auto average = [&](std::vector<double> MsdTable::*field, std::size_t n) {
+    std::vector<double> acc(n, 0.0);
+    std::vector<int> used(n, 0);
+    for (const RunData* r : seeds)
+      for (std::size_t i = 0; i < n && i < (r->msd.*field).size(); ++i)
+        if (std::isfinite((r->msd.*field)[i])) acc[i] += (r->msd.*field)[i], ++used[i];
+    for (std::size_t i = 0; i < n; ++i) acc[i] = used[i] ? acc[i] / used[i] : kNaN;
+    out.msd.*field = acc;
+  };
+  const std::size_t cells = std::size_t(out.msd.strips) * lags;
+  average(&MsdTable::value, cells);
+  average(&MsdTable::alpha, cells);
+  average(&MsdTable::alpha_err, cells);
+  average(&MsdTable::bulk_value, lags);
+  out.msd.count.resize(cells);
+  for (auto& [name, b] : out.bulk) {
+    std::vector<double> v, e;
+    for (const RunData* r : seeds)
+      if (r->bulk.count(name)) v.push_back(r->bulk.at(name).value), e.push_back(r->bulk.at(name).err);
+    b = over_seeds(v, e);
+  }
+  out.stats.wall_seconds = 0;
+  for (const RunData* r : seeds) {
+    out.stats.wall_seconds += r->stats.wall_seconds;
+    out.steady = out.steady && r->steady;
+  }
+  out.warnings.push_back("merged from " + std::to_string(seeds.size()) + " seeds");
+  return out;
+}
+
 RunData with_mean_pressure(const RunData& data) {
   RunData out = data;
   const auto recompute = [](double sxx, double syy, double sxy, double rate, double& p, double& mu, double& I) {

@@ -126,6 +126,13 @@ const ModelPrediction* flow_prediction(const StudyFlow& flow, const std::string&
 /// Throws InputError naming the run when a run lacks what the study needs.
 StudyResult analyse_study(const std::vector<StudyRun>& runs, const StudyOptions& options);
 
+/// Several seeds of one flow as one run: profiles, MSD and bulk values averaged strip by strip
+/// (over the strips all seeds have), errors from the scatter of the seeds (standard error of the
+/// mean; with two seeds, the larger of that and the combined block errors), counts summed, wall
+/// time summed; series and steadiness trends of the first seed (steady only if all are).
+/// Throws InputError when the runs do not share the lags of their MSD.
+RunData merge_seeds(const std::vector<const RunData*>& seeds);
+
 /// The run with the mean pressure (sigma_xx + sigma_yy) / 2 in place of sigma_yy: mu, I and
 /// sigma_yy of its profiles (and PS bulk) recomputed from it.
 RunData with_mean_pressure(const RunData& data);

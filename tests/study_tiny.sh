@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # nlgran study on the tiny set (tests/study-tiny, ~20 s on 2 cores): the whole output checked by
 # study_check.py; a second invocation runs nothing; a deleted run file is run again, alone; an
-# interrupted study resumes its runs from their checkpoints; a set with a bad scene is refused
+# interrupted study resumes its runs from their checkpoints; two seeds of a flow are merged; a set
+# with a bad scene is refused
 # (exit 2) before anything is written.
 set -u
 nlgran=$1
@@ -34,6 +35,16 @@ rm "$work/out/runs/psg-H20.h5"
 "$nlgran" study "$set_dir" -o "$work/out" --jobs 2 >"$work/third.txt" 2>&1
 if grep -q ", 1 to run" "$work/third.txt" && [[ -s "$work/out/runs/psg-H20.h5" ]]; then echo "ok   only the deleted run was run again"
 else echo "FAIL after deleting a run: $(head -1 "$work/third.txt")"; fail=1; fi
+
+# a second seed of one flow: run alone (the other runs reused), studied as one flow with the first
+mkdir "$work/seeds"
+cp "$set_dir"/*.toml "$work/seeds/"
+sed 's/^seed = 1/seed = 2/' "$set_dir/psg-H20.toml" > "$work/seeds/psg-H20-s2.toml"
+mkdir "$work/seeds-out" && cp -r "$work/out/runs" "$work/seeds-out/"
+"$nlgran" study "$work/seeds" -o "$work/seeds-out" --jobs 2 >"$work/seeds.txt" 2>&1
+if grep -q ", 1 to run" "$work/seeds.txt" && grep -q "2 seeds of one flow" "$work/seeds.txt" &&
+   [[ -s "$work/seeds-out/reports/psg-H20-s2+1seeds/report.md" ]]; then echo "ok   two seeds studied as one flow"
+else echo "FAIL seeds: $(grep -v '^  ' "$work/seeds.txt" | head -5)"; fail=1; fi
 
 # an interrupted study resumes from the checkpoint
 mkdir "$work/one"
