@@ -264,6 +264,7 @@ StudyResult analyse_study(const std::vector<StudyRun>& runs, const StudyOptions&
       s.above = s.mu > f.scene.model.mu_s;
       s.scored = std::find(scored.begin(), scored.end(), k) != scored.end();
       s.quoted = s.scored && s.strain >= options.min_strain && s.D > 0;
+      s.in_study = f.scene.geometry == Geometry::plane_shear_gravity || f.scene.geometry == Geometry::poiseuille;
       out.strips.push_back(s);
     }
   }
@@ -492,8 +493,13 @@ StudyResult analyse_study(const std::vector<StudyRun>& runs, const StudyOptions&
     judge_factor(c, 1.25);
     out.claims.push_back(c);
   }
+  // the study's claims are about its geometries (PSG, PF); other flows are in the figures and scores
+  std::vector<const StripPoint*> study_strips;
+  for (const auto& s : out.strips)
+    if (s.in_study) study_strips.push_back(&s);
   std::vector<const StripPoint*> below_scored, above_scored, below_quoted, above_quoted;
-  for (const auto& s : out.strips) {
+  for (const StripPoint* p : study_strips) {
+    const StripPoint& s = *p;
     if (!s.scored) continue;
     (s.above ? above_scored : below_scored).push_back(&s);
     if (s.quoted) (s.above ? above_quoted : below_quoted).push_back(&s);
@@ -560,8 +566,8 @@ StudyResult analyse_study(const std::vector<StudyRun>& runs, const StudyOptions&
     double caged_max = -1, free_min = 1e300;
     for (const auto* s : below_quoted) if (s->caged) caged_max = std::max(caged_max, s->mu);
     for (const auto* s : above_quoted) if (s->caged) caged_max = std::max(caged_max, s->mu);
-    for (const auto& s : out.strips)
-      if (s.quoted && !s.caged && s.mu > caged_max) free_min = std::min(free_min, s.mu);
+    for (const StripPoint* s : study_strips)
+      if (s->quoted && !s->caged && s->mu > caged_max) free_min = std::min(free_min, s->mu);
     if (caged_max >= 0 && free_min < 1e299) c.ours = 0.5 * (caged_max + free_min), c.err = 0.5 * (free_min - caged_max);
     c.note = caged_max < 0 ? "no quoted strip is caged" : "midway between the largest mu of a caged strip and the next mu of a strip that is not";
     judge_absolute(c, 0.02);
@@ -570,8 +576,8 @@ StudyResult analyse_study(const std::vector<StudyRun>& runs, const StudyOptions&
   {
     Claim c{"diffusion_onset_strain", "diffusion sets in after t shear rate ~ 0.1 in all layers and flows (Fig. 2d)", 0.1};
     std::vector<double> v;
-    for (const auto& s : out.strips)
-      if (s.quoted && s.onset_strain > 0) v.push_back(s.onset_strain);
+    for (const StripPoint* s : study_strips)
+      if (s->quoted && s->onset_strain > 0) v.push_back(s->onset_strain);
     const auto m = median_bootstrap(v, B);
     c.ours = m.value, c.err = m.err;
     c.note = "median over " + std::to_string(m.n) + " quoted strips with an onset";
@@ -581,8 +587,8 @@ StudyResult analyse_study(const std::vector<StudyRun>& runs, const StudyOptions&
   {
     Claim c{"msd_at_onset", "the MSD at the onset is ~ 1e-2 d^2 (a displacement of 0.1 d)", 0.01};
     std::vector<double> v;
-    for (const auto& s : out.strips)
-      if (s.quoted && s.msd_at_onset > 0) v.push_back(s.msd_at_onset);
+    for (const StripPoint* s : study_strips)
+      if (s->quoted && s->msd_at_onset > 0) v.push_back(s->msd_at_onset);
     const auto m = median_bootstrap(v, B);
     c.ours = m.value, c.err = m.err;
     c.note = "median over " + std::to_string(m.n) + " quoted strips, d^2";

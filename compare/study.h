@@ -49,6 +49,7 @@ struct StripPoint {
   double y0_distance = NAN;  ///< |y - y_0| to the nearest yield point (NaN: none)
   double onset_strain = NAN, msd_at_onset = NAN, alpha_min = NAN;
   bool above = false, scored = false, quoted = false, caged = false;
+  bool in_study = false;  ///< a PSG or PF flow: the study's claims are about these geometries
 };
 
 struct Claim {
