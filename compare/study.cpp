@@ -14,6 +14,7 @@
 #include "continuum/predict.h"
 #include "continuum/scaling_model.h"
 #include "core/error.h"
+#include "core/statistics.h"
 
 namespace nlgran::compare {
 
@@ -63,11 +64,7 @@ MedianWithError median_bootstrap(const std::vector<double>& v, int resamples) {
     for (auto& x : r) x = v[pick(rng)];
     meds.push_back(median(r));
   }
-  double m = 0, s = 0;
-  for (double x : meds) m += x;
-  m /= double(meds.size());
-  for (double x : meds) s += (x - m) * (x - m);
-  out.err = std::sqrt(s / double(meds.size() - 1));
+  out.err = standard_deviation(meds);
   return out;
 }
 
@@ -361,13 +358,7 @@ StudyResult analyse_study(const std::vector<StudyRun>& runs, const StudyOptions&
         PooledScore s{variants[v], key.quantity, key.layer, kNaN, kNaN, int(res[v].r.size())};
         if (res[v].r.size() == n && n > 0) {
           s.rms = weighted_rms(res[v]);
-          if (boot[v].size() > 1) {
-            double m = 0, q = 0;
-            for (double x : boot[v]) m += x;
-            m /= double(boot[v].size());
-            for (double x : boot[v]) q += (x - m) * (x - m);
-            s.err = std::sqrt(q / double(boot[v].size() - 1));
-          }
+          s.err = standard_deviation(boot[v]);
         }
         out.pooled_scores.push_back(s);
       }
@@ -421,13 +412,7 @@ StudyResult analyse_study(const std::vector<StudyRun>& runs, const StudyOptions&
           for (auto& i : pick) i = u(rng);
           b.push_back(weighted_rms(res[v], &pick));
         }
-        if (b.size() > 1) {
-          double m = 0, q = 0;
-          for (double x : b) m += x;
-          m /= double(b.size());
-          for (double x : b) q += (x - m) * (x - m);
-          s.err = std::sqrt(q / double(b.size() - 1));
-        }
+        s.err = standard_deviation(b);
       }
       out.pooled_scores.push_back(s);
     }
@@ -573,28 +558,21 @@ StudyResult analyse_study(const std::vector<StudyRun>& runs, const StudyOptions&
     judge_absolute(c, 0.02);
     out.claims.push_back(c);
   }
-  {
-    Claim c{"diffusion_onset_strain", "diffusion sets in after t shear rate ~ 0.1 in all layers and flows (Fig. 2d)", 0.1};
+  // a median over the quoted strips of the study's flows, judged within a factor
+  const auto median_claim = [&](Claim c, double StripPoint::*field, double factor, const std::string& what) {
     std::vector<double> v;
     for (const StripPoint* s : study_strips)
-      if (s->quoted && s->onset_strain > 0) v.push_back(s->onset_strain);
+      if (s->quoted && s->*field > 0) v.push_back(s->*field);
     const auto m = median_bootstrap(v, B);
     c.ours = m.value, c.err = m.err;
-    c.note = "median over " + std::to_string(m.n) + " quoted strips with an onset";
-    judge_factor(c, 2.0);
+    c.note = "median over " + std::to_string(m.n) + " quoted strips" + what;
+    judge_factor(c, factor);
     out.claims.push_back(c);
-  }
-  {
-    Claim c{"msd_at_onset", "the MSD at the onset is ~ 1e-2 d^2 (a displacement of 0.1 d)", 0.01};
-    std::vector<double> v;
-    for (const StripPoint* s : study_strips)
-      if (s->quoted && s->msd_at_onset > 0) v.push_back(s->msd_at_onset);
-    const auto m = median_bootstrap(v, B);
-    c.ours = m.value, c.err = m.err;
-    c.note = "median over " + std::to_string(m.n) + " quoted strips, d^2";
-    judge_factor(c, 3.0);
-    out.claims.push_back(c);
-  }
+  };
+  median_claim({"diffusion_onset_strain", "diffusion sets in after t shear rate ~ 0.1 in all layers and flows (Fig. 2d)", 0.1},
+               &StripPoint::onset_strain, 2.0, " with an onset");
+  median_claim({"msd_at_onset", "the MSD at the onset is ~ 1e-2 d^2 (a displacement of 0.1 d)", 0.01},
+               &StripPoint::msd_at_onset, 3.0, ", d^2");
   const auto ratio_claim = [&](const std::string& id, const std::string& paper, double value,
                                const std::vector<const StripPoint*>& strips, bool by_dv, double factor) {
     Claim c{id, paper, value};
@@ -713,12 +691,11 @@ namespace {
 // mean and error of one value over seeds
 ScalarWithError over_seeds(const std::vector<double>& v, const std::vector<double>& e) {
   const double n = double(v.size());
-  double m = 0, q = 0, ee = 0;
+  double m = 0, ee = 0;
   for (double x : v) m += x;
   m /= n;
-  for (double x : v) q += (x - m) * (x - m);
   for (double x : e) ee += std::isfinite(x) ? x * x : 0;
-  const double scatter = v.size() > 1 ? std::sqrt(q / (n - 1) / n) : kNaN;
+  const double scatter = error_of_mean(v);
   const double blocks = std::sqrt(ee) / n;
   if (v.size() == 1) return {m, e.empty() ? kNaN : e[0]};
   return {m, v.size() == 2 ? std::max(scatter, blocks) : scatter};

@@ -6,16 +6,27 @@
 
 namespace nlgran {
 
-/// Standard error of the mean of independent estimates (time blocks, groups of MSD origins):
-/// std / sqrt(n); NaN for fewer than two.
-inline double error_of_mean(const std::vector<double>& v) {
-  if (v.size() < 2) return std::numeric_limits<double>::quiet_NaN();
+/// Sum of squared deviations from the mean.
+inline double squared_deviations(const std::vector<double>& v) {
   double mean = 0;
   for (double d : v) mean += d;
   mean /= double(v.size());
   double var = 0;
   for (double d : v) var += (d - mean) * (d - mean);
-  return std::sqrt(var / double(v.size() - 1) / double(v.size()));
+  return var;
+}
+
+/// Sample standard deviation (n - 1 in the denominator); NaN for fewer than two values.
+inline double standard_deviation(const std::vector<double>& v) {
+  if (v.size() < 2) return std::numeric_limits<double>::quiet_NaN();
+  return std::sqrt(squared_deviations(v) / double(v.size() - 1));
+}
+
+/// Standard error of the mean of independent estimates (time blocks, groups of MSD origins):
+/// std / sqrt(n); NaN for fewer than two.
+inline double error_of_mean(const std::vector<double>& v) {
+  if (v.size() < 2) return std::numeric_limits<double>::quiet_NaN();
+  return std::sqrt(squared_deviations(v) / double(v.size() - 1) / double(v.size()));
 }
 
 }  // namespace nlgran
