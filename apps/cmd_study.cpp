@@ -406,7 +406,7 @@ int study_command(const StudyCliOptions& o) {
   compare::StudyOptions options;
   options.min_strain = o.min_strain;
   compare::StudyResult result = compare::analyse_study(runs, options);
-  if (!o.quiet) std::printf("sensitivity: the study again with P = mean pressure and wall margins of 1 and 4 d\n");
+  if (!o.quiet) std::printf("sensitivity: the study again with P = mean pressure, statics on the measured separation, wall margins 1 and 4 d\n");
   result.sensitivity = compare::sensitivity(runs, result);
   const StudyOutput written = write_study(o.output, result, runs, info);
   if (!o.quiet) {

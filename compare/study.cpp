@@ -805,6 +805,15 @@ std::vector<SensitivityRow> sensitivity(const std::vector<StudyRun>& runs, const
     for (const auto& s : r.pooled_scores)
       if (s.quantity == "I" && s.layer == "below" && s.model.find("@others") != std::string::npos)
         out.values.push_back({s.model + " I below", s.rms});
+    // the predictions from the scene's statics alone: mean over flows of their I score
+    for (const auto& m : continuum::all_model_names()) {
+      double sum = 0;
+      int n = 0;
+      for (const auto& f : r.flows)
+        for (const auto& sc : f.compare.scores)
+          if (sc.model == m + "@scene" && std::isfinite(sc.I.all)) sum += sc.I.all, ++n;
+      out.values.push_back({m + "@scene I (mean over flows)", n ? sum / n : kNaN});
+    }
     return out;
   };
   std::vector<SensitivityRow> rows = {row("baseline (P = sigma_yy, wall margin " + num(baseline.options.wall_margin) + " d)", baseline)};
@@ -814,6 +823,19 @@ std::vector<SensitivityRow> sensitivity(const std::vector<StudyRun>& runs, const
     std::vector<StudyRun> mean = runs;
     for (auto& r : mean) r.data = with_mean_pressure(r.data);
     rows.push_back(row("P = (sigma_xx + sigma_yy) / 2", analyse_study(mean, o)));
+  }
+  {
+    std::vector<StudyRun> measured = runs;
+    int changed = 0;
+    for (auto& r : measured) {
+      const auto it = r.data.series.find("separation");
+      if (r.scene.geometry == Geometry::plane_shear || it == r.data.series.end() || it->second.empty()) continue;
+      double mean = 0;
+      for (double v : it->second) mean += v;
+      r.scene.box.height = mean / double(it->second.size());
+      ++changed;
+    }
+    if (changed) rows.push_back(row("statics on the measured wall separation", analyse_study(measured, o)));
   }
   for (double margin : {1.0, 4.0}) {
     StudyOptions m = o;

@@ -138,8 +138,10 @@ RunData merge_seeds(const std::vector<const RunData*>& seeds);
 /// sigma_yy of its profiles (and PS bulk) recomputed from it.
 RunData with_mean_pressure(const RunData& data);
 
-/// The study redone with P = mean pressure, and with wall margins of 1 and 4 d: the fitted
-/// parameters, the key claims and the leave-one-out sub-yield scores of each, beside the baseline.
+/// The study redone with P = mean pressure, with the statics on the measured (mean) wall
+/// separation instead of the scene's H, and with wall margins of 1 and 4 d: the fitted parameters,
+/// the key claims, the leave-one-out sub-yield scores and the statics' scores of each, beside the
+/// baseline.
 std::vector<SensitivityRow> sensitivity(const std::vector<StudyRun>& runs, const StudyResult& baseline);
 
 }  // namespace nlgran::compare
