@@ -37,6 +37,7 @@ add_library(nlgran_core
   core/scene.cpp
   core/h5_file.cpp
   core/run_file.cpp
+  core/stress_file.cpp
   core/prediction_file.cpp
   core/json_writer.cpp)
 target_include_directories(nlgran_core PUBLIC ${PROJECT_SOURCE_DIR})

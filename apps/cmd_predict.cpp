@@ -1,4 +1,4 @@
-// nlgran predict SCENE.toml [--from RUN.h5] [--models ...] [--grid N] [--convergence] -o PRED.h5
+// nlgran predict SCENE.toml [--from RUN.h5 | --stress FILE] [--models ...] [--grid N] [--convergence] -o PRED.h5
 // The continuum models on the stress of a DEM run (dem-stress) or of the scene's statics
 // (scene-stress), written to a prediction file (DESIGN 2.3).
 #include <algorithm>
@@ -13,6 +13,7 @@
 #include "core/error.h"
 #include "core/prediction_file.h"
 #include "core/run_file.h"
+#include "core/stress_file.h"
 
 namespace nlgran::apps {
 
@@ -22,7 +23,7 @@ constexpr double kMaxTransient = 1e6;  // t_i: CVODE's step count stays bounded,
 
 int predict_command(const PredictCliOptions& o) {
   const Scene scene = read_scene(o.scene, SceneNeeds{false, true});
-  check_output_path(o.output, "prediction file", OutputKind::file, {o.scene, o.from});
+  check_output_path(o.output, "prediction file", OutputKind::file, {o.scene, o.from, o.stress});
   if (o.transient != 0 && !(o.transient > 0 && o.transient <= kMaxTransient))
   {
     char text[64];
@@ -48,18 +49,35 @@ int predict_command(const PredictCliOptions& o) {
       throw InputError(o.from + ": geometry '" + run.geometry + "' differs from the scene's '" +
                        geometry_key(scene.geometry) + "' (" + o.scene + ")");
   }
+  // a stress profile from a file: its ends are the walls
+  const bool given = !o.stress.empty();
+  continuum::StressProfile given_profile;
+  if (given) {
+    const GivenStress g = read_stress_file(o.stress);
+    try {
+      given_profile = continuum::stress_from_strips(g.y, g.sigma_xy, g.sigma_yy);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(o.stress + ": " + e.what());
+    }
+  }
   auto run_stress = [&](int n) {
+    if (given) {
+      continuum::RunStress rs{continuum::Grid::uniform(given_profile.y.front(), given_profile.y.back(), n), {}, {}};
+      rs.stress = given_profile.on(rs.grid);
+      return rs;
+    }
     try {
       return continuum::stress_of_run(run.data.profiles, scene.geometry != Geometry::plane_shear, n);
     } catch (const std::invalid_argument& e) {
       throw InputError(o.from + ": " + e.what());
     }
   };
+  const char* mode = given ? "given-stress" : "dem-stress";
   auto predict_one = [&](continuum::Model m, int n) {
     try {
-      if (from_run) {
+      if (from_run || given) {
         const continuum::RunStress rs = run_stress(n);
-        return continuum::predict_on_stress(m, rs.grid, rs.stress, scene.model, "dem-stress", popt,
+        return continuum::predict_on_stress(m, rs.grid, rs.stress, scene.model, mode, popt,
                                             rs.dv.empty() ? nullptr : &rs.dv);
       }
       return continuum::predict_from_scene(m, scene, n, popt);
@@ -73,14 +91,14 @@ int predict_command(const PredictCliOptions& o) {
   std::vector<ConvergenceRow> convergence;
   if (o.convergence) {
     const std::vector<int> grids = {25, 50, 100, 200, 400, 800, 1600, 3200, 6400};
-    const bool analytic = !from_run && scene.geometry == Geometry::plane_shear;
+    const bool analytic = !from_run && !given && scene.geometry == Geometry::plane_shear;
     const double imposed = scene.drive.inertial_number;  // PS statics: I uniform, P = 1
     for (auto m : models) {
       auto predict_grid = [&, m](int n) {
         continuum::PredictOptions quiet_opt;
-        if (from_run) {
+        if (from_run || given) {
           const continuum::RunStress rs = run_stress(n);
-          return continuum::predict_on_stress(m, rs.grid, rs.stress, scene.model, "dem-stress", quiet_opt);
+          return continuum::predict_on_stress(m, rs.grid, rs.stress, scene.model, mode, quiet_opt);
         }
         return continuum::predict_from_scene(m, scene, n, quiet_opt);
       };
@@ -91,11 +109,12 @@ int predict_command(const PredictCliOptions& o) {
       convergence.insert(convergence.end(), rows.begin(), rows.end());
     }
   }
-  write_prediction_file(o.output, scene, from_run ? "dem-stress" : "scene-stress", o.from, predictions, convergence);
+  write_prediction_file(o.output, scene, given ? "given-stress" : from_run ? "dem-stress" : "scene-stress",
+                        given ? o.stress : o.from, predictions, convergence);
 
   if (!o.quiet) {
-    std::printf("%s: %s stress, %d cells -> %s\n", scene.name.c_str(), from_run ? "DEM" : "scene", cells,
-                o.output.c_str());
+    std::printf("%s: %s stress, %d cells -> %s\n", scene.name.c_str(),
+                given ? ("the given (" + o.stress + ")").c_str() : from_run ? "DEM" : "scene", cells, o.output.c_str());
     std::printf("%-12s %12s %12s %12s %10s  %s\n", "model", "runtime_s", "I_min", "I_max", "residual", "status");
     for (const auto& p : predictions) {
       const auto [lo, hi] = std::minmax_element(p.inertial_number.begin(), p.inertial_number.end());
@@ -123,8 +142,13 @@ void add_predict_command(CLI::App& app, Action& action) {
   cmd->add_option("scene", opts->scene, "Scene file (TOML); its [model] table gives the parameters")
       ->required()
       ->check(CLI::ExistingFile);
-  cmd->add_option("--from", opts->from, "Take the stress profiles mu(y), sigma_yy(y) from this run file")
+  CLI::Option* from = cmd->add_option("--from", opts->from, "Take the stress profiles mu(y), sigma_yy(y) from this run file")
       ->check(CLI::ExistingFile);
+  cmd->add_option("--stress", opts->stress,
+                  "Take the stress from a file: CSV with a header y,sigma_xy,sigma_yy or y,mu,pressure, or HDF5 "
+                  "with /y and /sigma_xy, /sigma_yy (or /mu, /pressure); its ends are the walls")
+      ->check(CLI::ExistingFile)
+      ->excludes(from);
   cmd->add_option("--models", opts->models, "Comma-separated: " + continuum::model_list() + " (default: all)")
       ->delimiter(',');
   cmd->add_option("--grid", opts->grid, "Grid cells (default: model.grid of the scene)")->check(CLI::Range(2, kMaxGridCells));

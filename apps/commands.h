@@ -24,7 +24,7 @@ struct RunOptions {
   int progress_fd = -1;  ///< `nlgran study`'s children: "fraction seconds_left phase" lines to this descriptor
 };
 struct PredictCliOptions {
-  std::string scene, from, output;
+  std::string scene, from, stress, output;
   std::vector<std::string> models;
   int grid = 0;
   bool convergence = false, quiet = false;

@@ -97,3 +97,7 @@ set_tests_properties(study_tiny PROPERTIES TIMEOUT 600)
 add_test(NAME validation_study_quick
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/validation/study_quick.sh $<TARGET_FILE:nlgran> ${CMAKE_BINARY_DIR}/validation/study-quick)
 set_tests_properties(validation_study_quick PROPERTIES LABELS validation TIMEOUT 3600)
+
+# predict --stress FILE: a stress profile from outside (CSV, HDF5) against the scene's statics
+add_test(NAME cli_predict_stress COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_predict_stress.sh $<TARGET_FILE:nlgran>
+         ${PROJECT_SOURCE_DIR}/scenes)
