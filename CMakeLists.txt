@@ -121,6 +121,20 @@ add_executable(nlgran
 target_include_directories(nlgran PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(nlgran PRIVATE nlgran_dem nlgran_compare nlgran_continuum nlgran_core CLI11::CLI11 ZLIB::ZLIB)
 
+# The Python module (build/python/nlgran*.so) for Debian's /usr/bin/python3, when pybind11 is there.
+set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for (Debian's: numpy, h5py)")
+find_package(Python3 COMPONENTS Interpreter Development QUIET)
+find_package(pybind11 CONFIG QUIET)
+if(pybind11_FOUND AND Python3_Development_FOUND AND NOT NLGRAN_SANITIZE)
+  set_target_properties(nlgran_core nlgran_continuum PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  pybind11_add_module(nlgran_python python/nlgran_module.cpp)
+  set_target_properties(nlgran_python PROPERTIES OUTPUT_NAME nlgran LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
+  target_link_libraries(nlgran_python PRIVATE nlgran_continuum nlgran_core)
+  set(NLGRAN_PYTHON_MODULE ON)
+else()
+  message(STATUS "pybind11 or the Python 3 headers not found: the Python module is not built")
+endif()
+
 if(NLGRAN_BUILD_TESTS)
   enable_testing()
   find_package(Catch2 2 REQUIRED)
@@ -130,3 +144,4 @@ endif()
 if(NLGRAN_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+

@@ -22,7 +22,7 @@ constexpr double kMaxTransient = 1e6;  // t_i: CVODE's step count stays bounded,
 }
 
 int predict_command(const PredictCliOptions& o) {
-  const Scene scene = read_scene(o.scene, SceneNeeds{false, true});
+  const Scene scene = read_scene(o.scene, SceneNeeds{false, true, o.stress.empty()});
   check_output_path(o.output, "prediction file", OutputKind::file, {o.scene, o.from, o.stress});
   if (o.transient != 0 && !(o.transient > 0 && o.transient <= kMaxTransient))
   {
@@ -51,21 +51,14 @@ int predict_command(const PredictCliOptions& o) {
   }
   // a stress profile from a file: its ends are the walls
   const bool given = !o.stress.empty();
-  continuum::StressProfile given_profile;
-  if (given) {
-    const GivenStress g = read_stress_file(o.stress);
-    try {
-      given_profile = continuum::stress_from_strips(g.y, g.sigma_xy, g.sigma_yy);
-    } catch (const std::invalid_argument& e) {
-      throw InputError(o.stress + ": " + e.what());
-    }
-  }
+  GivenStress given_stress;
+  if (given) given_stress = read_stress_file(o.stress);
   auto run_stress = [&](int n) {
-    if (given) {
-      continuum::RunStress rs{continuum::Grid::uniform(given_profile.y.front(), given_profile.y.back(), n), {}, {}};
-      rs.stress = given_profile.on(rs.grid);
-      return rs;
-    }
+    if (given) try {
+        return continuum::stress_of_profile(given_stress.y, given_stress.sigma_xy, given_stress.sigma_yy, n);
+      } catch (const std::invalid_argument& e) {
+        throw InputError(o.stress + ": " + e.what());
+      }
     try {
       return continuum::stress_of_run(run.data.profiles, scene.geometry != Geometry::plane_shear, n);
     } catch (const std::invalid_argument& e) {

@@ -23,4 +23,12 @@ RunStress stress_of_run(const ProfileTable& p, bool walled, int cells) {
   return out;
 }
 
+RunStress stress_of_profile(const std::vector<double>& y, const std::vector<double>& sigma_xy,
+                            const std::vector<double>& sigma_yy, int cells) {
+  const StressProfile given = stress_from_strips(y, sigma_xy, sigma_yy);
+  RunStress out{Grid::uniform(given.y.front(), given.y.back(), cells), {}, {}};
+  out.stress = given.on(out.grid);
+  return out;
+}
+
 }  // namespace nlgran::continuum

@@ -21,4 +21,9 @@ struct RunStress {
 /// Throws std::invalid_argument naming the missing or malformed profile.
 RunStress stress_of_run(const ProfileTable& profiles, bool walled, int cells);
 
+/// A stress profile given at points y (from a file, from Python: mode "given-stress"): on a uniform
+/// grid from the first to the last point, which are the walls. Throws std::invalid_argument.
+RunStress stress_of_profile(const std::vector<double>& y, const std::vector<double>& sigma_xy,
+                            const std::vector<double>& sigma_yy, int cells);
+
 }  // namespace nlgran::continuum

@@ -345,7 +345,7 @@ bool required_for(Required r, SceneNeeds needs) {
     case Required::never: return false;
     case Required::dem: return needs.dem;
     case Required::model: return needs.model;
-    case Required::dem_and_model: return needs.dem || needs.model;
+    case Required::dem_and_model: return needs.dem || (needs.model && needs.statics);
   }
   return false;
 }

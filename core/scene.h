@@ -92,11 +92,14 @@ struct Scene {
   std::string source_text;  ///< the TOML text, stored in run files
 };
 
-/// What a command needs from a scene: `dem` for `run`, `model` for `predict`/`compare`.
-/// Keys required by a need that is not asked for may be absent; present keys are always checked.
+/// What a command needs from a scene: `dem` for `run`, `model` for `predict`/`compare`, and with
+/// `model` the box and drive for the statics unless `statics` is false (`predict --stress`: the
+/// stress is given). Keys required by a need that is not asked for may be absent; present keys
+/// are always checked.
 struct SceneNeeds {
   bool dem = true;
   bool model = false;
+  bool statics = true;
 };
 
 /// Read and validate a scene file. Throws InputError with one line naming the file, the key, its

@@ -101,3 +101,9 @@ set_tests_properties(validation_study_quick PROPERTIES LABELS validation TIMEOUT
 # predict --stress FILE: a stress profile from outside (CSV, HDF5) against the scene's statics
 add_test(NAME cli_predict_stress COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_predict_stress.sh $<TARGET_FILE:nlgran>
          ${PROJECT_SOURCE_DIR}/scenes)
+
+# The Python module (when built): equal to the command line, and the files' arrays exactly
+if(NLGRAN_PYTHON_MODULE)
+  add_test(NAME python_module COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python_module.py ${CMAKE_BINARY_DIR}
+           $<TARGET_FILE:nlgran> ${CMAKE_CURRENT_SOURCE_DIR}/golden/psg-H20.h5)
+endif()
