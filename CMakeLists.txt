@@ -38,9 +38,17 @@ add_library(nlgran_core
   core/h5_file.cpp
   core/run_file.cpp
   core/stress_file.cpp
+  core/provenance.cpp
   core/prediction_file.cpp
   core/json_writer.cpp)
 target_include_directories(nlgran_core PUBLIC ${PROJECT_SOURCE_DIR})
+# the commit, regenerated at every build (cmake/commit.cmake rewrites it only when it changed)
+add_custom_target(nlgran_commit_header
+                  COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DOUT=${PROJECT_BINARY_DIR}/generated/nlgran_commit.h
+                          -P ${PROJECT_SOURCE_DIR}/cmake/commit.cmake
+                  BYPRODUCTS ${PROJECT_BINARY_DIR}/generated/nlgran_commit.h)
+add_dependencies(nlgran_core nlgran_commit_header)
+target_include_directories(nlgran_core PRIVATE ${PROJECT_BINARY_DIR}/generated)
 target_compile_definitions(nlgran_core PUBLIC NLGRAN_VERSION="${PROJECT_VERSION}")
 target_link_libraries(nlgran_core PUBLIC tomlplusplus::tomlplusplus hdf5::hdf5 Eigen3::Eigen ZLIB::ZLIB)
 

@@ -19,6 +19,7 @@ struct FitOptions {
   std::vector<std::string> runs;
   std::string output;
   double i_max = 1e300;
+  bool quiet = false;
 };
 
 std::string fixed4(double v) {
@@ -59,18 +60,22 @@ int fit_local_command(const FitOptions& o) {
   }
   const dem::JopLawFit jop = dem::fit_jop_law(fitted);
   const bool use_jop = jop.ok && jop.chi2_per_dof < fit.chi2_per_dof;
-  std::printf("%-40s %12s %10s %10s %10s\n", "run", "I", "I_err", "mu", "mu_err");
+  FILE* out = o.quiet ? nullptr : stdout;  // -q: the JSON only
+  const auto say = [out](const char* format, auto... args) {
+    if (out) std::fprintf(out, format, args...);
+  };
+  say("%-40s %12s %10s %10s %10s\n", "run", "I", "I_err", "mu", "mu_err");
   for (std::size_t k = 0; k < points.size(); ++k)
-    std::printf("%-40s %12.5g %10.2g %10.5f %10.5f%s\n", o.runs[k].c_str(), points[k].inertial_number,
+    say("%-40s %12.5g %10.2g %10.5f %10.5f%s\n", o.runs[k].c_str(), points[k].inertial_number,
                 points[k].inertial_number_err, points[k].mu, points[k].mu_err,
                 points[k].inertial_number <= o.i_max ? "" : "  (not fitted: I > --i-max)");
-  std::printf("linear  mu = mu_s + b I:                      mu_s = %.4f +- %.4f   b = %.3f +- %.3f   chi2/dof = %.2f (%d runs)\n",
+  say("linear  mu = mu_s + b I:                      mu_s = %.4f +- %.4f   b = %.3f +- %.3f   chi2/dof = %.2f (%d runs)\n",
               fit.mu_s, fit.mu_s_err, fit.b, fit.b_err, fit.chi2_per_dof, fit.points);
   if (jop.ok)
-    std::printf("jop     mu = mu_s + (mu_2 - mu_s)/(1 + I_0/I): mu_s = %.4f +- %.4f   mu_2 = %.3f +- %.3f   I_0 = %.3g +- %.2g   chi2/dof = %.2f\n",
+    say("jop     mu = mu_s + (mu_2 - mu_s)/(1 + I_0/I): mu_s = %.4f +- %.4f   mu_2 = %.3f +- %.3f   I_0 = %.3g +- %.2g   chi2/dof = %.2f\n",
                 jop.mu_s, jop.mu_s_err, jop.mu_2, jop.mu_2_err, jop.I_0, jop.I_0_err, jop.chi2_per_dof);
   else
-    std::printf("jop     not fitted (needs three different I and a fit that converges)\n");
+    say("jop     not fitted (needs three different I and a fit that converges)\n");
   // a [model] table for a scene: the law with the smaller chi2/dof, the other one as comments
   std::ostringstream snippet;
   snippet << "[model]\n";
@@ -87,7 +92,7 @@ int fit_local_command(const FitOptions& o) {
   };
   if (use_jop) snippet << "# mu(I) of Jop, Forterre & Pouliquen (smaller chi2/dof than the linear law)\n" << jop_text << "# the linear law:\n" << commented(lin);
   else snippet << "# mu = mu_s + b I\n" << lin << (jop.ok ? "# the law of Jop, Forterre & Pouliquen:\n" + commented(jop_text) : "");
-  std::printf("\n%s", snippet.str().c_str());
+  say("\n%s", snippet.str().c_str());
   if (!o.output.empty()) {
     JsonWriter j;
     j.begin_object();
@@ -128,6 +133,7 @@ void add_fit_local_command(CLI::App& app, Action& action) {
   CLI::App* cmd = app.add_subcommand("fit-local", "Fit the local law mu(I) (linear and Jop et al.) to plane-shear runs");
   cmd->add_option("runs", opts->runs, "Run files (HDF5) of plane_shear scenes")->required()->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", opts->output, "Write the fits (both laws, the [model] snippet) as JSON");
+  cmd->add_flag("-q,--quiet", opts->quiet, "Print nothing on success");
   cmd->add_option("--i-max", opts->i_max, "Fit only the runs with I <= this (the others are listed)")
       ->check(CLI::PositiveNumber);
   cmd->callback([opts, &action] { action = [opts] { return fit_local_command(*opts); }; });

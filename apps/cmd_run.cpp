@@ -180,7 +180,7 @@ void add_run_command(CLI::App& app, Action& action) {
       ->check(CLI::Range(1, max_threads()));
   cmd->add_flag("--resume", opts->resume,
                 "Continue from RUN.h5.checkpoint (same scene and thread count)");
-  cmd->add_flag("--quiet", opts->quiet, "Print nothing but errors and warnings");
+  cmd->add_flag("-q,--quiet", opts->quiet, "Print nothing but errors and warnings");
   cmd->add_flag("--progress", opts->progress, "Show progress even when stderr is not a terminal");
   cmd->add_option("--progress-fd", opts->progress_fd, "(for nlgran study) progress lines to this file descriptor")
       ->group("");

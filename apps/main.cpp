@@ -9,6 +9,7 @@
 #include "apps/commands.h"
 #include "apps/openmp_wait_policy.h"
 #include "core/error.h"
+#include "core/provenance.h"
 
 namespace nlgran::apps {
 int max_threads() { return std::max(1, omp_get_num_procs()); }
@@ -18,7 +19,12 @@ int main(int argc, char** argv) {
   nlgran::apps::ensure_active_openmp_wait(argv);
   nlgran::apps::keep_heap_slack();
   CLI::App app{"nlgran: DEM simulations and continuum models of dense granular flows", "nlgran"};
-  app.set_version_flag("--version", std::string("nlgran ") + NLGRAN_VERSION);
+  nlgran::set_command_line(argc, argv);
+  app.set_version_flag("--version", std::string("nlgran ") + NLGRAN_VERSION + " (commit " + nlgran::build_commit() + ")");
+  app.footer(
+      "Exit codes: 0 done; 1 an unexpected error; 2 bad input (one line names the file, key, line and "
+      "allowed range; nothing written); 3 a simulation that cannot go on (or, for study, a run that failed); "
+      "130 stopped by SIGINT/SIGTERM (a checkpoint says how to resume).");
   app.require_subcommand(1);
   nlgran::apps::Action action;
   nlgran::apps::add_demo_command(app, action);

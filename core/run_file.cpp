@@ -6,6 +6,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/h5_file.h"
+#include "core/provenance.h"
 
 namespace nlgran {
 
@@ -15,6 +16,9 @@ void write_file_header(h5::Handle& f, const std::string& format, const Scene& sc
   f.attribute("scene", scene.source_text);
   f.attribute("name", scene.name);
   f.attribute("version", std::string(NLGRAN_VERSION));
+  f.attribute("commit", std::string(build_commit()));
+  f.attribute("command", command_line());
+  f.attribute("date", utc_now());
 }
 
 void write_run_file(const std::string& path, const Scene& scene, const RunData& data) {
