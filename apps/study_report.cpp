@@ -496,6 +496,9 @@ StudyOutput write_study(const std::string& dir, const StudyResult& r, const std:
     j.end_object();
   }
   j.end_array();
+  j.begin_array("left_out");
+  for (const auto& [name, why] : r.stopped) j.begin_object().value("run", name).value("why", why).end_object();
+  j.end_array();
   j.begin_array("figures");
   for (const auto& f : F.list()) {
     j.begin_object();
@@ -567,6 +570,11 @@ StudyOutput write_study(const std::string& dir, const StudyResult& r, const std:
   md << info.size() << " runs (studied as " << r.ps_runs.size() << " plane-shear points and " << r.flows.size() << " other flows), "
      << fmt(wall / 60, "%.1f") << " minutes of run wall time in total (summed over runs; `runs` below). "
      << "The study: Kharel & Rognon, *Shear-induced diffusion in non-local granular flows*.\n\n";
+  if (!r.stopped.empty()) {
+    md << "**Left out** (not a flow):\n\n";
+    for (const auto& [name, why] : r.stopped) md << "- " << name << ": " << why << ".\n";
+    md << "\n";
+  }
   md << "## The study's findings against ours\n\n";
   int n[4] = {0, 0, 0, 0};
   for (const auto& c : r.claims)

@@ -20,6 +20,7 @@ namespace nlgran::compare {
 
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kStoppedI = 1e-5;  // below it in every scored strip, a flow did not flow
 
 std::string num(double v, const char* f = "%.3g") {
   char b[64];
@@ -225,6 +226,18 @@ StudyResult analyse_study(const std::vector<StudyRun>& runs, const StudyOptions&
     }
     f.yield_points = continuum::yield_points(r.data.profiles.y, r.data.profiles.columns.at("mu").value,
                                              f.scene.model.mu_s);
+    // a run whose packing never flowed has no flowing layer to drive creep: not a test of the study
+    double i_max = 0, mu_max = 0;
+    for (std::size_t k : scored_strips(r.data.profiles, f.compare.options)) {
+      i_max = std::max(i_max, r.data.profiles.columns.at("inertial_number").value[k]);
+      mu_max = std::max(mu_max, r.data.profiles.columns.at("mu").value[k]);
+    }
+    if (!(i_max >= kStoppedI)) {
+      out.stopped.push_back({r.name, "did not flow: the largest I of its scored strips is " + num(i_max) +
+                                         " although mu reaches " + num(mu_max) + " (mu_s = " + num(f.scene.model.mu_s) +
+                                         "); the packing stayed static from its start at rest"});
+      continue;
+    }
     out.flows.push_back(std::move(f));
   }
   if (!out.have_law && !out.flows.empty()) out.law = out.flows.front().scene.model;
@@ -258,6 +271,16 @@ StudyResult analyse_study(const std::vector<StudyRun>& runs, const StudyOptions&
       s.alpha_min = amin ? amin->value[k] : kNaN;
       s.caged = caged && caged->value[k] > 0.5;
       if (onset_t && std::isfinite(onset_t->value[k])) s.msd_at_onset = msd_at(d.msd, k, onset_t->value[k]);
+      if (s.D > 0 && k < std::size_t(d.msd.strips)) {
+        const std::size_t lags = d.msd.t.size();
+        for (std::size_t l = 0; l < lags; ++l) {
+          const double t = d.msd.t[l], v = d.msd.value[k * lags + l];
+          if (t > 0 && v >= 0.5 * 2 * s.D * t) {
+            s.crossover_strain = t * std::fabs(s.shear_rate), s.msd_at_crossover = v;
+            break;
+          }
+        }
+      }
       s.above = s.mu > f.scene.model.mu_s;
       s.scored = std::find(scored.begin(), scored.end(), k) != scored.end();
       s.quoted = s.scored && s.strain >= options.min_strain && s.D > 0;
@@ -389,7 +412,7 @@ StudyResult analyse_study(const std::vector<StudyRun>& runs, const StudyOptions&
       double lo = 1e300, hi = -1e300;
       for (const auto& s : out.strips)
         if (s.flow == int(fi) && s.scored && std::isfinite(s.vx)) fs.push_back(&s), lo = std::min(lo, s.vx), hi = std::max(hi, s.vx);
-      if (fs.size() < 2 || !(hi > lo)) continue;
+      if (fs.size() < 2 || !(hi - lo > 1e-6 * std::max(std::fabs(hi), std::fabs(lo)))) continue;
       for (std::size_t v = 0; v < variants.size(); ++v) {
         const ModelPrediction* p = prediction_of(out.flows[fi], variants[v]);
         if (!p || p->vx.empty()) continue;
@@ -569,10 +592,19 @@ StudyResult analyse_study(const std::vector<StudyRun>& runs, const StudyOptions&
     judge_factor(c, factor);
     out.claims.push_back(c);
   };
-  median_claim({"diffusion_onset_strain", "diffusion sets in after t shear rate ~ 0.1 in all layers and flows (Fig. 2d)", 0.1},
-               &StripPoint::onset_strain, 2.0, " with an onset");
-  median_claim({"msd_at_onset", "the MSD at the onset is ~ 1e-2 d^2 (a displacement of 0.1 d)", 0.01},
-               &StripPoint::msd_at_onset, 3.0, ", d^2");
+  {
+    // the strict onset of the run files, for the notes
+    std::vector<double> strict, strict_msd;
+    for (const StripPoint* s : study_strips)
+      if (s->quoted && s->onset_strain > 0) strict.push_back(s->onset_strain), strict_msd.push_back(s->msd_at_onset);
+    const std::string also = "; the stricter onset of the run files (alpha within 0.1 of 1 at every later lag) gives a median of ";
+    median_claim({"diffusion_onset_strain", "diffusion sets in after t shear rate ~ 0.1 in all layers and flows (Fig. 2d)", 0.1},
+                 &StripPoint::crossover_strain, 2.0,
+                 ", at the crossover (the first lag at which the MSD reaches half of 2 D t, as the curves of Fig. 2d join "
+                 "the diffusive line)" + also + num(median(strict)) + " over " + std::to_string(strict.size()) + " strips");
+    median_claim({"msd_at_onset", "the MSD at the onset is ~ 1e-2 d^2 (a displacement of 0.1 d)", 0.01},
+                 &StripPoint::msd_at_crossover, 3.0, ", d^2, at the crossover" + also + num(median(strict_msd)) + " d^2");
+  }
   const auto ratio_claim = [&](const std::string& id, const std::string& paper, double value,
                                const std::vector<const StripPoint*>& strips, bool by_dv, double factor) {
     Claim c{id, paper, value};

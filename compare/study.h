@@ -47,7 +47,10 @@ struct StripPoint {
   double vx = 0, phi = 0;
   double strain = 0;         ///< |shear rate| x measured time
   double y0_distance = NAN;  ///< |y - y_0| to the nearest yield point (NaN: none)
-  double onset_strain = NAN, msd_at_onset = NAN, alpha_min = NAN;
+  double onset_strain = NAN, msd_at_onset = NAN, alpha_min = NAN;  ///< the run file's onset: alpha within 0.1 of 1 from there on
+  /// The crossover to diffusion as read from the study's Fig. 2d: the first lag at which the MSD
+  /// reaches half of its diffusive line 2 D t (as strain |shear rate| t), and the MSD there.
+  double crossover_strain = NAN, msd_at_crossover = NAN;
   bool above = false, scored = false, quoted = false, caged = false;
   bool in_study = false;  ///< a PSG or PF flow: the study's claims are about these geometries
 };
@@ -91,7 +94,10 @@ struct StudyResult {
   ModelParams law;  ///< the law the comparisons use (the smaller chi2/dof of the two)
   bool have_law = false;
   std::string law_note;
-  std::vector<StudyFlow> flows;  ///< every non-PS run
+  std::vector<StudyFlow> flows;  ///< every non-PS run that flowed
+  /// Runs that did not flow (largest I of the scored strips below 1e-5: the packing stayed
+  /// static although mu exceeds mu_s somewhere), left out of everything else: name and why.
+  std::vector<std::pair<std::string, std::string>> stopped;
   std::vector<StripPoint> strips;
   ScalingFit scaling_pooled;
   std::vector<CompareResult::ModelFit> pooled_fits;  ///< ngf A, gradient nu over all walled flows
