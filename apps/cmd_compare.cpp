@@ -16,8 +16,8 @@ namespace nlgran::apps {
 int compare_command(const CompareOptions& o) {
   check_output_path(o.output, "report directory", OutputKind::directory, {o.run, o.scene});
   const RunFile run = read_run_file(o.run);
-  const Scene scene = o.scene.empty() ? parse_scene(run.scene_text, o.run + ":/scene", SceneNeeds{false, true})
-                                      : read_scene(o.scene, SceneNeeds{false, true});
+  const Scene scene = o.scene.empty() ? parse_scene(run.scene_text, o.run + ":/scene", SceneNeeds{false, true}, o.set)
+                                      : read_scene(o.scene, SceneNeeds{false, true}, o.set);
   if (geometry_key(scene.geometry) != run.geometry)
     throw InputError(o.run + ": geometry '" + run.geometry + "' differs from the scene's '" +
                      geometry_key(scene.geometry) + "'");
@@ -72,6 +72,7 @@ void add_compare_command(CLI::App& app, Action& action) {
   cmd->add_option("--grid", opts->grid, "Grid cells of the models")->check(CLI::Range(2, kMaxGridCells));
   cmd->add_option("-o,--output", opts->output, "Report directory")->required();
   cmd->add_flag("-q,--quiet", opts->quiet, "Print nothing on success");
+  add_set_option(cmd, opts->set);
   cmd->callback([opts, &action] { action = [opts] { return compare_command(*opts); }; });
 }
 

@@ -22,7 +22,7 @@ constexpr double kMaxTransient = 1e6;  // t_i: CVODE's step count stays bounded,
 }
 
 int predict_command(const PredictCliOptions& o) {
-  const Scene scene = read_scene(o.scene, SceneNeeds{false, true, o.stress.empty()});
+  const Scene scene = read_scene(o.scene, SceneNeeds{false, true, o.stress.empty()}, o.set);
   check_output_path(o.output, "prediction file", OutputKind::file, {o.scene, o.from, o.stress});
   if (o.transient != 0 && !(o.transient > 0 && o.transient <= kMaxTransient))
   {
@@ -150,6 +150,7 @@ void add_predict_command(CLI::App& app, Action& action) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("-o,--output", opts->output, "Prediction file (HDF5)")->required();
   cmd->add_flag("-q,--quiet", opts->quiet, "Print nothing on success");
+  add_set_option(cmd, opts->set);
   cmd->callback([opts, &action] { action = [opts] { return predict_command(*opts); }; });
 }
 

@@ -39,7 +39,7 @@ bool stop_requested() {
 }  // namespace
 
 int run_command(const RunOptions& o) {
-  const Scene scene = read_scene(o.scene, SceneNeeds{true, false});
+  const Scene scene = read_scene(o.scene, SceneNeeds{true, false}, o.set);
   // fail now, not after the run, if the outputs cannot be written
   check_output_path(o.output, "run file", OutputKind::file, {o.scene});
   check_output_path(checkpoint_path(o.output), "checkpoint", OutputKind::file, {o.scene});
@@ -90,8 +90,9 @@ int run_command(const RunOptions& o) {
     if (n > 0 && ::write(o.progress_fd, text, std::size_t(n)) < 0) {
     }  // the study only displays it: a closed pipe must not stop the run
   };
-  const std::string resume_hint = "nlgran run " + o.scene + " -o " + o.output +
-                                  " --resume --threads " + std::to_string(threads);
+  std::string resume_hint = "nlgran run " + o.scene + " -o " + o.output;
+  for (const auto& s : o.set) resume_hint += " --set " + s;
+  resume_hint += " --resume --threads " + std::to_string(threads);
   RunData data;
   try {
     const auto sim = dem::make_simulation(scene, threads);
@@ -170,6 +171,13 @@ int run_command(const RunOptions& o) {
   return 0;
 }
 
+void add_set_option(CLI::App* cmd, std::vector<std::string>& set) {
+  cmd->add_option("--set", set,
+                  "Override a scene key, table.key=value (repeatable), e.g. --set drive.inertial_number=0.02")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+}
+
 void add_run_command(CLI::App& app, Action& action) {
   auto opts = std::make_shared<RunOptions>();
   CLI::App* cmd = app.add_subcommand("run", "Run a DEM simulation of a scene and write a run file");
@@ -182,6 +190,7 @@ void add_run_command(CLI::App& app, Action& action) {
                 "Continue from RUN.h5.checkpoint (same scene and thread count)");
   cmd->add_flag("-q,--quiet", opts->quiet, "Print nothing but errors and warnings");
   cmd->add_flag("--progress", opts->progress, "Show progress even when stderr is not a terminal");
+  add_set_option(cmd, opts->set);
   cmd->add_option("--progress-fd", opts->progress_fd, "(for nlgran study) progress lines to this file descriptor")
       ->group("");
   cmd->callback([opts, &action] { action = [opts] { return run_command(*opts); }; });

@@ -54,19 +54,12 @@ std::string clock_text(double s) {
   return b;
 }
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot read the scene");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 struct StudyCliOptions {
   std::string set, output;
   int jobs = 1, threads = 0;
   bool quiet = false;
   double min_strain = 1.0;
+  std::vector<std::string> overrides;  ///< --set over every scene of the set
 };
 
 struct Job {
@@ -125,7 +118,7 @@ bool finished_run(const Job& j, std::string& why) {
   }
 }
 
-void start_job(Job& j, int threads) {
+void start_job(Job& j, int threads, const std::vector<std::string>& set) {
   int pipe_fd[2];
   if (::pipe(pipe_fd) != 0) throw SimulationError("cannot create a pipe for " + j.name);
   ::fcntl(pipe_fd[0], F_SETFD, FD_CLOEXEC);
@@ -134,6 +127,7 @@ void start_job(Job& j, int threads) {
   if (log < 0) throw InputError(j.log_path + ": cannot write the run's log");
   std::vector<std::string> args = {"nlgran", "run", j.scene_path, "-o", j.run_path, "--progress-fd",
                                    std::to_string(pipe_fd[1])};
+  for (const auto& s : set) args.insert(args.end(), {"--set", s});
   if (j.resume) args.push_back("--resume");
   else args.insert(args.end(), {"--threads", std::to_string(threads)});
   std::vector<char*> argv;
@@ -269,8 +263,8 @@ int study_command(const StudyCliOptions& o) {
     Job j;
     j.name = f.substr(0, f.size() - 5);
     j.scene_path = o.set + "/" + f;
-    j.scene_text = read_text(j.scene_path);
-    j.scene = read_scene(j.scene_path, SceneNeeds{true, true});
+    j.scene = read_scene(j.scene_path, SceneNeeds{true, true}, o.overrides);
+    j.scene_text = j.scene.source_text;  // the effective scene (the file's text unless --set)
     dem::check_feasible(j.scene);
     j.run_path = o.output + "/runs/" + j.name + ".h5";
     j.log_path = o.output + "/runs/" + j.name + ".log";
@@ -321,7 +315,7 @@ int study_command(const StudyCliOptions& o) {
         Job& j = jobs[k];
         if (running >= o.jobs) break;
         if (j.state != Job::State::pending) continue;
-        start_job(j, threads);
+        start_job(j, threads, o.overrides);
         display.event("  " + j.name + ": started" + (j.resume ? " (resuming its checkpoint)" : ""));
         ++running;
       }
@@ -440,6 +434,7 @@ void add_study_command(CLI::App& app, Action& action) {
                   "Quote MSD-based values (D, onset, caging) of strips strained at least this much")
       ->check(CLI::PositiveNumber);
   cmd->add_flag("-q,--quiet", opts->quiet, "Print nothing but errors");
+  add_set_option(cmd, opts->overrides);
   cmd->callback([opts, &action] { action = [opts] { return study_command(*opts); }; });
 }
 

@@ -22,6 +22,7 @@ struct RunOptions {
   int threads = 0;
   bool quiet = false, progress = false, resume = false;
   int progress_fd = -1;  ///< `nlgran study`'s children: "fraction seconds_left phase" lines to this descriptor
+  std::vector<std::string> set;  ///< --set table.key=value over the scene's keys
 };
 struct PredictCliOptions {
   std::string scene, from, stress, output;
@@ -29,13 +30,18 @@ struct PredictCliOptions {
   int grid = 0;
   bool convergence = false, quiet = false;
   double transient = 0;
+  std::vector<std::string> set;
 };
 struct CompareOptions {
   std::string run, scene, output;
   std::vector<std::string> models;
   int grid = 400;
   bool statics = false, quiet = false;
+  std::vector<std::string> set;
 };
+
+/// --set table.key=value (repeatable) on a command that reads a scene.
+void add_set_option(CLI::App* cmd, std::vector<std::string>& set);
 
 /// The subcommands' actions, also composed by `demo`.
 int run_command(const RunOptions& o);

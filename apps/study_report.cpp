@@ -637,8 +637,8 @@ StudyOutput write_study(const std::string& dir, const StudyResult& r, const std:
   md << "| B_s | scaling | " << fmt(r.scaling_pooled.B_s.value, "%.4g") << " | " << fmt(r.scaling_pooled.B_s.err, "%.2g") << " | "
      << fmt(r.scaling_pooled.B_s.chi2_per_dof, "%.2f") << " | " << r.scaling_pooled.B_s.points << " |\n";
   if (!r.sensitivity.empty()) {
-    md << "\n## Sensitivity\n\nThe study redone with one choice changed (the strip width and the statics' box height "
-          "are fixed by the runs; changing them means running again).\n\n| quantity |";
+    md << "\n## Sensitivity\n\nThe study redone with one choice changed (the strip width is fixed by the runs: "
+          "changing it means running again).\n\n| quantity |";
     for (const auto& row : r.sensitivity) md << " " << row.variant << " |";
     md << "\n|---|";
     for (std::size_t k = 0; k < r.sensitivity.size(); ++k) md << "---|";
@@ -660,7 +660,11 @@ StudyOutput write_study(const std::string& dir, const StudyResult& r, const std:
     const bool flow = i.geometry != "plane_shear";
     md << "| " << i.name << " | " << i.geometry << " | " << i.stats.grains << " | " << fmt(i.stats.simulated_time, "%.0f")
        << " | " << fmt(i.stats.wall_seconds, "%.0f") << " | " << i.stats.threads << " | " << (i.steady ? "yes" : "**no**")
-       << " | " << (flow ? "[report](reports/" + i.studied_as + "/report.md)" : "–")
+       << " | "
+       << (std::any_of(r.stopped.begin(), r.stopped.end(), [&](const auto& x) { return x.first == i.studied_as; })
+               ? std::string("left out: did not flow")
+           : flow ? "[report](reports/" + i.studied_as + "/report.md)"
+                  : std::string("–"))
        << (i.studied_as != i.name ? " (seeds merged as " + i.studied_as + ")" : "") << " |\n";
   }
   md << "\n## Figures\n\n";

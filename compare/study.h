@@ -56,6 +56,9 @@ struct StripPoint {
 };
 
 struct Claim {
+  Claim() = default;
+  Claim(std::string id_, std::string paper_, double paper_value_)
+      : id(std::move(id_)), paper(std::move(paper_)), paper_value(paper_value_) {}
   std::string id, paper;  ///< paper: the finding as the study states it
   double paper_value = NAN, ours = NAN, err = NAN;
   std::string verdict, note;  ///< reproduced | partly | not reproduced | not measured; the tolerance used

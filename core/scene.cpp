@@ -5,6 +5,7 @@
 #include <fstream>
 #include <functional>
 #include <limits>
+#include <map>
 #include <set>
 #include <stdexcept>
 #include <sstream>
@@ -352,7 +353,28 @@ bool required_for(Required r, SceneNeeds needs) {
 
 }  // namespace
 
-Scene parse_scene(const std::string& text, const std::string& origin, SceneNeeds needs) {
+namespace {
+// A value given on the command line as TOML (0.02, 3, true, "x"), or else as a bare string; a
+// fresh node, so that no line of a file is attached to it.
+toml::table command_line_value(const std::string& key, const std::string& value) {
+  toml::table out;
+  try {
+    const toml::table parsed = toml::parse("v = " + value);
+    const toml::node& v = *parsed.get("v");
+    if (v.is_integer()) out.insert(key, v.as_integer()->get());
+    else if (v.is_floating_point()) out.insert(key, v.as_floating_point()->get());
+    else if (v.is_boolean()) out.insert(key, v.as_boolean()->get());
+    else if (v.is_string()) out.insert(key, v.as_string()->get());
+    else throw InputError("--set " + key + "=" + value + ": only numbers, true/false and strings can be set");
+  } catch (const toml::parse_error&) {
+    out.insert(key, value);
+  }
+  return out;
+}
+}  // namespace
+
+Scene parse_scene(const std::string& text, const std::string& origin, SceneNeeds needs,
+                  const std::vector<std::string>& overrides) {
   Validator check(origin);
   toml::table doc;
   try {
@@ -360,10 +382,40 @@ Scene parse_scene(const std::string& text, const std::string& origin, SceneNeeds
   } catch (const toml::parse_error& e) {
     check.fail(long(e.source().begin.line), "invalid TOML: " + std::string(e.description()));
   }
+  // the command line's --set table.key=value, over the file's keys
+  std::map<std::string, std::string> set_by;
+  for (const auto& o : overrides) {
+    const std::size_t eq = o.find('=');
+    const std::string path = eq == std::string::npos ? o : o.substr(0, eq);
+    const std::size_t dot = path.find('.');
+    if (eq == std::string::npos || path.empty() || path.find('.', dot + 1) != std::string::npos ||
+        (dot != std::string::npos && (dot == 0 || dot + 1 == path.size())))
+      throw InputError("--set " + o + ": expected key=value or table.key=value (e.g. drive.inertial_number=0.02)");
+    const std::string table = dot == std::string::npos ? "" : path.substr(0, dot);
+    const std::string key = dot == std::string::npos ? path : path.substr(dot + 1);
+    toml::table value = command_line_value(key, o.substr(eq + 1));
+    toml::table* into = &doc;
+    if (table.empty() && doc.contains(key) && doc.get(key)->is_table())
+      throw InputError("--set " + o + ": [" + key + "] is a table: set one of its keys (" + key + ".KEY=VALUE)");
+    if (!table.empty()) {
+      if (!doc.contains(table)) doc.insert(table, toml::table{});
+      into = doc.get(table)->as_table();
+      if (!into) throw InputError("--set " + o + ": '" + table + "' is not a table");
+    }
+    into->insert_or_assign(key, std::move(*value.get(key)));
+    set_by[path] = o;
+  }
 
   Scene scene;
   scene.source_path = origin;
   scene.source_text = text;
+  if (!overrides.empty()) {  // the scene as run: the effective keys, so that a run file holds them
+    std::ostringstream effective;
+    effective << "# " << origin << " with";
+    for (const auto& o : overrides) effective << " --set " << o;
+    effective << "\n" << doc << "\n";
+    scene.source_text = effective.str();
+  }
 
   // geometry first: it decides which keys are allowed
   const toml::node* geometry_node = doc.get("geometry");
@@ -377,12 +429,16 @@ Scene parse_scene(const std::string& text, const std::string& origin, SceneNeeds
   const unsigned gbit = geometry_bit(scene.geometry);
 
   std::set<std::string> seen;
+  const Validator& check_file = check;
   auto visit = [&](const std::string& table, const std::string& key, const toml::node& node,
                    long key_line) {
     const KeySpec* spec = nullptr;
     for (const auto& s : specs)
       if (s.table == table && s.key == key) spec = &s;
     const std::string full = table.empty() ? key : table + "." + key;
+    const auto set = set_by.find(full);
+    const Validator by_option(set == set_by.end() ? origin : "--set " + set->second);
+    const Validator& check = set == set_by.end() ? check_file : by_option;
     if (!spec) check.fail(key_line, "unknown key '" + full + "'" + check.suggestion(table, key));
     if (!(spec->geometries & gbit))
       check.fail(key_line, "key '" + full + "' is not used by geometry '" + g + "' (only by " +
@@ -438,12 +494,12 @@ double expected_grain_count(const Scene& s) {
   return s.box.packing_fraction * s.box.length * s.box.height / units::mean_disk_area(s.grains.polydispersity);
 }
 
-Scene read_scene(const std::string& path, SceneNeeds needs) {
+Scene read_scene(const std::string& path, SceneNeeds needs, const std::vector<std::string>& overrides) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open scene file");
   std::ostringstream text;
   text << in.rdbuf();
-  return parse_scene(text.str(), path, needs);
+  return parse_scene(text.str(), path, needs, overrides);
 }
 
 }  // namespace nlgran

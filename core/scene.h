@@ -3,6 +3,7 @@
 // All quantities are in the units of core/units.h (d = rho = P_w = 1).
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace nlgran {
 
@@ -105,12 +106,15 @@ struct SceneNeeds {
 /// Read and validate a scene file. Throws InputError with one line naming the file, the key, its
 /// line and the allowed range for: broken TOML, duplicate keys, unknown or misspelt keys, wrong
 /// types, NaN/inf, out-of-range values, missing required keys and keys the geometry does not use.
-Scene read_scene(const std::string& path, SceneNeeds needs = {});
+/// `overrides`: "table.key=value" (the command line's --set), applied over the file's keys and
+/// checked like them (a bad one names --set); the scene's source_text is then the effective TOML.
+Scene read_scene(const std::string& path, SceneNeeds needs = {}, const std::vector<std::string>& overrides = {});
 
 /// The flowing grains a scene's box holds: box.packing_fraction L H over the mean disk area.
 double expected_grain_count(const Scene& scene);
 
 /// The same from TOML text; `origin` names the text in messages.
-Scene parse_scene(const std::string& toml_text, const std::string& origin, SceneNeeds needs = {});
+Scene parse_scene(const std::string& toml_text, const std::string& origin, SceneNeeds needs = {},
+                  const std::vector<std::string>& overrides = {});
 
 }  // namespace nlgran

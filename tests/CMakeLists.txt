@@ -107,3 +107,6 @@ if(NLGRAN_PYTHON_MODULE)
   add_test(NAME python_module COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python_module.py ${CMAKE_BINARY_DIR}
            $<TARGET_FILE:nlgran> ${CMAKE_CURRENT_SOURCE_DIR}/golden/psg-H20.h5)
 endif()
+
+# --set table.key=value over a scene's keys
+add_test(NAME cli_set COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_set.sh $<TARGET_FILE:nlgran> ${PROJECT_SOURCE_DIR}/scenes)
