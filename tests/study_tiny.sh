@@ -46,19 +46,25 @@ if grep -q ", 1 to run" "$work/seeds.txt" && grep -q "2 seeds of one flow" "$wor
    [[ -s "$work/seeds-out/reports/psg-H20-s2+1seeds/report.md" ]]; then echo "ok   two seeds studied as one flow"
 else echo "FAIL seeds: $(grep -v '^  ' "$work/seeds.txt" | head -5)"; fail=1; fi
 
-# an interrupted study resumes from the checkpoint
+# an interrupted study resumes from the checkpoint: stopped once its run has written a checkpoint
+# (every second here; none exists before the compaction ends, however slow the build)
 mkdir "$work/one"
 cp "$set_dir/psg-H20.toml" "$work/one/"
-"$nlgran" study "$work/one" -o "$work/int" --jobs 1 --threads 1 >"$work/int1.txt" 2>&1 &
+every="--set run.checkpoint_every=1"
+"$nlgran" study "$work/one" -o "$work/int" --jobs 1 --threads 1 $every >"$work/int1.txt" 2>&1 &
 pid=$!
-sleep 4
+for _ in $(seq 1 600); do
+  [[ -s "$work/int/runs/psg-H20.h5.checkpoint" ]] && break
+  kill -0 $pid 2>/dev/null || break
+  sleep 0.2
+done
 kill -INT $pid
 wait $pid
 rc=$?
 if [[ $rc -ne 130 ]] || [[ ! -s "$work/int/runs/psg-H20.h5.checkpoint" ]]; then
-  echo "FAIL interrupt: exit $rc, checkpoint: $(ls "$work/int/runs")"; fail=1
+  echo "FAIL interrupt: exit $rc, runs: $(ls "$work/int/runs")"; fail=1
 else
-  "$nlgran" study "$work/one" -o "$work/int" --jobs 1 >"$work/int2.txt" 2>&1
+  "$nlgran" study "$work/one" -o "$work/int" --jobs 1 $every >"$work/int2.txt" 2>&1
   rc=$?
   if [[ $rc -eq 0 ]] && grep -q "resuming its checkpoint" "$work/int2.txt" && [[ -s "$work/int/study.json" ]]; then
     echo "ok   interrupted study resumed from its checkpoint"
