@@ -16,7 +16,8 @@ add_executable(nlgran_tests
   test_steadiness.cpp
   test_strip_profiles.cpp
   test_inclined_plane.cpp
-  test_gradient_model.cpp)
+  test_gradient_model.cpp
+  test_study.cpp)
 target_link_libraries(nlgran_tests PRIVATE nlgran_dem nlgran_compare nlgran_continuum nlgran_core Catch2::Catch2)
 catch_discover_tests(nlgran_tests)
 
