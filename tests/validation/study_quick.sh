@@ -6,6 +6,7 @@ nlgran=$1
 out=$2
 here=$(cd "$(dirname "$0")/.." && pwd)
 set_dir=$here/../scenes/study-quick
+mkdir -p "$(dirname "$out")"
 start=$(date +%s)
 "$nlgran" study "$set_dir" -o "$out" --jobs 2 || exit 1
 echo "study-quick: $(( $(date +%s) - start )) s"
