@@ -20,6 +20,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "apps/checkpoint_file.h"
@@ -76,6 +77,7 @@ struct Job {
   double fraction = 0, seconds_left = NAN, started = 0, seconds = 0;
   std::string phase;
   int rc = 0;
+  std::optional<RunData> data;  ///< a finished run's data, read once when it was found finished
 };
 
 std::string study_key(const std::string& scene_text) {
@@ -98,11 +100,12 @@ std::string flow_key(const std::string& text) {
   return out;
 }
 
-// Is RUN a finished run of this scene text by this version? (A damaged file is not.)
-bool finished_run(const Job& j, std::string& why) {
+// Is RUN a finished run of this scene text by this version? (A damaged file is not.) If it is,
+// its data is kept for the analysis.
+bool finished_run(Job& j, std::string& why) {
   if (!path_exists(j.run_path)) return false;
   try {
-    const RunFile r = read_run_file(j.run_path);
+    RunFile r = read_run_file(j.run_path);
     if (r.scene_text != j.scene_text) {
       why = "the scene changed since it was run";
       return false;
@@ -111,6 +114,7 @@ bool finished_run(const Job& j, std::string& why) {
       why = "written by nlgran " + r.version;
       return false;
     }
+    j.data = std::move(r.data);
     return true;
   } catch (const InputError& e) {
     why = e.what();
@@ -373,7 +377,7 @@ int study_command(const StudyCliOptions& o) {
   for (std::size_t k = 0; k < jobs.size(); ++k) {
     const Job& j = jobs[k];
     if (j.state != Job::State::finished && j.state != Job::State::done) continue;
-    data[k] = read_run_file(j.run_path).data;
+    data[k] = j.data ? std::move(*jobs[k].data) : read_run_file(j.run_path).data;
     info.push_back({j.name, j.scene_path, j.run_path, j.key, j.state == Job::State::finished,
                     geometry_key(j.scene.geometry), data[k].stats, data[k].steady, j.name});
     const std::string g = flow_key(j.scene_text);
@@ -402,7 +406,7 @@ int study_command(const StudyCliOptions& o) {
   compare::StudyResult result = compare::analyse_study(runs, options);
   if (!o.quiet) std::printf("sensitivity: the study again with P = mean pressure, statics on the measured separation, wall margins 1 and 4 d\n");
   result.sensitivity = compare::sensitivity(runs, result);
-  const StudyOutput written = write_study(o.output, result, runs, info);
+  const StudyOutput written = write_study(o.output, result, info);
   if (!o.quiet) {
     std::printf("\nstudy: %s (and %s); %zu figures in %s/figures\n", written.markdown.c_str(), written.json.c_str(),
                 written.figures.size(), o.output.c_str());

@@ -132,7 +132,7 @@ std::string palette_mu(double mu_s, double mu_hi) {
          dat(mu_s + 1e-4) + " '#2ca02c', " + dat(mu_hi) + " '#1f3fb4')\n  set cblabel 'mu (grey: < mu_s = " + fmt(mu_s, "%.3f") + ")'\n";
 }
 
-void draw_figures(Figures& F, const StudyResult& r, const std::vector<compare::StudyRun>& runs) {
+void draw_figures(Figures& F, const StudyResult& r) {
   const double mu_s = r.law.mu_s;
   const continuum::LocalLaw law = continuum::local_law_of(r.law);
   double mu_hi = mu_s + 0.1;
@@ -434,7 +434,6 @@ void draw_figures(Figures& F, const StudyResult& r, const std::vector<compare::S
           "ngf puts the points on a line of slope 1 / A^2 through the origin. " + kFilledOpen + ".",
           body + "\n");
   }
-  (void)runs;
 }
 
 void write_claims_md(std::ostringstream& md, const StudyResult& r) {
@@ -445,11 +444,10 @@ void write_claims_md(std::ostringstream& md, const StudyResult& r) {
 }
 }  // namespace
 
-StudyOutput write_study(const std::string& dir, const StudyResult& r, const std::vector<compare::StudyRun>& runs,
-                        const std::vector<StudyRunInfo>& info) {
+StudyOutput write_study(const std::string& dir, const StudyResult& r, const std::vector<StudyRunInfo>& info) {
   StudyOutput out;
   Figures F(dir + "/figures");
-  draw_figures(F, r, runs);
+  draw_figures(F, r);
   out.plotted = F.plotted();
   for (const auto& f : F.list()) out.figures.push_back(dir + "/figures/" + f.name + ".png");
   // the per-run reports of compare, with the study's law

@@ -25,7 +25,6 @@ struct StudyOutput {
   bool plotted = true;
 };
 
-StudyOutput write_study(const std::string& dir, const compare::StudyResult& result,
-                        const std::vector<compare::StudyRun>& runs, const std::vector<StudyRunInfo>& info);
+StudyOutput write_study(const std::string& dir, const compare::StudyResult& result, const std::vector<StudyRunInfo>& info);
 
 }  // namespace nlgran::apps

@@ -147,7 +147,26 @@ std::vector<std::string> left_out_models() {
 struct Residuals {
   std::vector<double> r, w;
 };
-double weighted_rms(const Residuals& x, const std::vector<std::size_t>* pick = nullptr) {
+double weighted_rms(const Residuals& x, const std::vector<std::size_t>* pick = nullptr);
+
+// Paired bootstrap: each resample draws n strips with replacement, the same strips for every
+// variant (so that two variants' resampled scores can be compared); per variant the resampled
+// RMS (empty for a variant that lacks some of the n strips).
+std::vector<std::vector<double>> paired_bootstrap(const std::vector<Residuals>& res, std::size_t n, int resamples,
+                                                  std::mt19937_64& rng) {
+  std::vector<std::vector<double>> boot(res.size());
+  if (n < 2) return boot;
+  std::uniform_int_distribution<std::size_t> u(0, n - 1);
+  std::vector<std::size_t> pick(n);
+  for (int b = 0; b < resamples; ++b) {
+    for (auto& k : pick) k = u(rng);
+    for (std::size_t v = 0; v < res.size(); ++v)
+      if (res[v].r.size() == n) boot[v].push_back(weighted_rms(res[v], &pick));
+  }
+  return boot;
+}
+
+double weighted_rms(const Residuals& x, const std::vector<std::size_t>* pick) {
   double s = 0, sw = 0;
   const std::size_t n = pick ? pick->size() : x.r.size();
   for (std::size_t i = 0; i < n; ++i) {
@@ -348,6 +367,22 @@ StudyResult analyse_study(const std::vector<StudyRun>& runs, const StudyOptions&
     };
     const std::vector<Key> keys = {{"I", "below"}, {"I", "above"}, {"D", "below"}, {"D", "above"}};
     std::mt19937_64 rng(20170102);
+    // which model beats which is asked of the predictions made without the flow's own data
+    // (local, parameters fitted on the other flows, the study's A_s and B_s)
+    const std::vector<std::string> refitted = left_out_models();
+    const auto honest = [&](const std::string& v) {
+      return !loo || v.find('@') != std::string::npos || std::find(refitted.begin(), refitted.end(), v) == refitted.end();
+    };
+    for (const auto& v : variants)
+      if (honest(v)) out.honest_variants.push_back(v);
+    const auto record = [&](const std::string& quantity, const std::string& layer, const std::vector<Residuals>& res,
+                            std::size_t n, const std::vector<std::vector<double>>& boot) {
+      for (std::size_t v = 0; v < variants.size(); ++v) {
+        PooledScore s{variants[v], quantity, layer, kNaN, kNaN, int(res[v].r.size())};
+        if (res[v].r.size() == n && n > 0) s.rms = weighted_rms(res[v]), s.err = standard_deviation(boot[v]);
+        out.pooled_scores.push_back(s);
+      }
+    };
     for (const Key& key : keys) {
       std::vector<Residuals> res(variants.size());
       // the strips: scored, on the layer's side; I: DEM I > 0; D: quoted (a diffusive window)
@@ -367,34 +402,9 @@ StudyResult analyse_study(const std::vector<StudyRun>& runs, const StudyOptions&
           res[v].r.push_back(std::log10(model > 0 && std::isfinite(model) ? model : 1e-10) - std::log10(dem));
           res[v].w.push_back(1.0 / std::pow(rel / std::log(10.0), 2));
         }
-      std::vector<std::vector<double>> boot(variants.size());
       const std::size_t n = picked.size();
-      if (n >= 2)
-        for (int b = 0; b < options.bootstrap; ++b) {
-          std::vector<std::size_t> pick(n);
-          std::uniform_int_distribution<std::size_t> u(0, n - 1);
-          for (auto& k : pick) k = u(rng);
-          for (std::size_t v = 0; v < variants.size(); ++v)
-            if (res[v].r.size() == n) boot[v].push_back(weighted_rms(res[v], &pick));
-        }
-      for (std::size_t v = 0; v < variants.size(); ++v) {
-        PooledScore s{variants[v], key.quantity, key.layer, kNaN, kNaN, int(res[v].r.size())};
-        if (res[v].r.size() == n && n > 0) {
-          s.rms = weighted_rms(res[v]);
-          s.err = standard_deviation(boot[v]);
-        }
-        out.pooled_scores.push_back(s);
-      }
-      // which model beats which: the predictions made without this flow's own data (local,
-      // parameters fitted on the other flows, the study's A_s and B_s)
-      const std::vector<std::string> refitted = left_out_models();
-      const auto honest = [&](const std::string& v) {
-        return !loo || v.find('@') != std::string::npos ||
-               std::find(refitted.begin(), refitted.end(), v) == refitted.end();
-      };
-      if (out.honest_variants.empty())
-        for (const auto& v : variants)
-          if (honest(v)) out.honest_variants.push_back(v);
+      const auto boot = paired_bootstrap(res, n, options.bootstrap, rng);
+      record(key.quantity, key.layer, res, n, boot);
       if (key.quantity == "I" && key.layer == "below")
         for (std::size_t a = 0; a < variants.size(); ++a)
           for (std::size_t b = 0; b < variants.size(); ++b) {
@@ -423,22 +433,9 @@ StudyResult analyse_study(const std::vector<StudyRun>& runs, const StudyOptions&
         }
       }
     }
-    for (std::size_t v = 0; v < variants.size(); ++v) {
-      PooledScore s{variants[v], "vx", "all", kNaN, kNaN, int(res[v].r.size())};
-      const std::size_t n = res[v].r.size();
-      if (n >= 2) {
-        s.rms = weighted_rms(res[v]);
-        std::vector<double> b;
-        std::uniform_int_distribution<std::size_t> u(0, n - 1);
-        for (int k = 0; k < options.bootstrap; ++k) {
-          std::vector<std::size_t> pick(n);
-          for (auto& i : pick) i = u(rng);
-          b.push_back(weighted_rms(res[v], &pick));
-        }
-        s.err = standard_deviation(b);
-      }
-      out.pooled_scores.push_back(s);
-    }
+    std::size_t n = 0;  // every variant has the vx of every flow: the same strips, in the same order
+    for (const auto& r : res) n = std::max(n, r.r.size());
+    record("vx", "all", res, n, paired_bootstrap(res, n, options.bootstrap, rng));
   }
 
   // ---- the ngf equation on the measured fluidity
@@ -776,7 +773,9 @@ RunData merge_seeds(const std::vector<const RunData*>& seeds) {
   average(&MsdTable::alpha, cells);
   average(&MsdTable::alpha_err, cells);
   average(&MsdTable::bulk_value, lags);
-  out.msd.count.resize(cells);
+  out.msd.count.assign(cells, 0);
+  for (const RunData* r : seeds)
+    for (std::size_t i = 0; i < cells && i < r->msd.count.size(); ++i) out.msd.count[i] += r->msd.count[i];
   for (auto& [name, b] : out.bulk) {
     std::vector<double> v, e;
     for (const RunData* r : seeds)

@@ -144,10 +144,15 @@ Handle create_file(const std::string& path, const std::string& shown_as) {
   return Handle(f, true, name, path);
 }
 
+bool is_hdf5_file(const std::string& path) {
+  silence();
+  return H5Fis_hdf5(path.c_str()) > 0;
+}
+
 Handle open_file(const std::string& path) {
   silence();
   check_seal(path);
-  if (H5Fis_hdf5(path.c_str()) <= 0)
+  if (!is_hdf5_file(path))
     throw InputError(path + ": not an HDF5 file (or cannot be read)");
   hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   if (f < 0) throw InputError(path + ": cannot open HDF5 file");

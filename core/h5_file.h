@@ -63,6 +63,8 @@ class Handle {
 /// Create (truncate) `path`; errors name `shown_as` (the target of an atomic write, not its
 /// temporary) when given.
 Handle create_file(const std::string& path, const std::string& shown_as = "");
+/// Is `path` an HDF5 file (at offset 0 or after a user block, as nlgran's sealed files)?
+bool is_hdf5_file(const std::string& path);
 Handle open_file(const std::string& path);    ///< read-only
 
 }  // namespace nlgran::h5

@@ -24,17 +24,6 @@ std::vector<std::string> split(const std::string& line) {
   return out;
 }
 
-bool is_hdf5(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  char head[8] = {};
-  in.read(head, 8);
-  if (std::string(head, 8) == std::string("\x89HDF\r\n\x1a\n", 8)) return true;
-  // nlgran's own files carry a 512-byte user block before the HDF5 signature
-  in.seekg(512);
-  in.read(head, 8);
-  return in && std::string(head, 8) == std::string("\x89HDF\r\n\x1a\n", 8);
-}
-
 void check(GivenStress& s, const std::string& path) {
   if (s.y.size() < 3) throw InputError(path + ": " + std::to_string(s.y.size()) + " rows; a stress profile needs at least 3");
   for (std::size_t k = 1; k < s.y.size(); ++k)
@@ -60,7 +49,7 @@ GivenStress read_stress_file(const std::string& path) {
   if (!probe) throw InputError(path + ": cannot read the stress file");
   probe.close();
   GivenStress out;
-  if (is_hdf5(path)) {
+  if (h5::is_hdf5_file(path)) {
     const h5::Handle f = h5::open_file(path);
     const bool stress = f.has("sigma_xy") && f.has("sigma_yy"), ratio = f.has("mu") && f.has("pressure");
     if (!f.has("y") || (!stress && !ratio))
