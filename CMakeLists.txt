@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(nlgran VERSION 0.1.0 LANGUAGES C CXX)   # C: FindHDF5 compiles a C probe
+project(nlgran VERSION 0.2.0 LANGUAGES C CXX)   # C: FindHDF5 compiles a C probe
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -15,7 +15,7 @@ option(NLGRAN_BUILD_BENCH "Build the benchmarks" ON)
 option(NLGRAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (any finding aborts)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(HDF5 REQUIRED COMPONENTS C CXX)
+find_package(HDF5 REQUIRED COMPONENTS C CXX HL)               # HL: dimension scales (H5DS)
 find_package(OpenMP REQUIRED)
 find_package(tomlplusplus 3 REQUIRED)
 find_package(CLI11 2 REQUIRED)
@@ -40,6 +40,7 @@ add_library(nlgran_core
   core/stress_file.cpp
   core/provenance.cpp
   core/prediction_file.cpp
+  core/quantities.cpp
   core/json_writer.cpp)
 target_include_directories(nlgran_core PUBLIC ${PROJECT_SOURCE_DIR})
 # the commit, regenerated at every build (cmake/commit.cmake rewrites it only when it changed)
@@ -50,7 +51,7 @@ add_custom_target(nlgran_commit_header
 add_dependencies(nlgran_core nlgran_commit_header)
 target_include_directories(nlgran_core PRIVATE ${PROJECT_BINARY_DIR}/generated)
 target_compile_definitions(nlgran_core PUBLIC NLGRAN_VERSION="${PROJECT_VERSION}")
-target_link_libraries(nlgran_core PUBLIC tomlplusplus::tomlplusplus hdf5::hdf5 Eigen3::Eigen ZLIB::ZLIB)
+target_link_libraries(nlgran_core PUBLIC tomlplusplus::tomlplusplus hdf5::hdf5 hdf5::hdf5_hl Eigen3::Eigen ZLIB::ZLIB)
 
 # dem: the discrete-element engine and its measurements (no I/O)
 add_library(nlgran_dem
@@ -122,6 +123,7 @@ add_executable(nlgran
   apps/cmd_compare.cpp
   apps/cmd_demo.cpp
   apps/cmd_study.cpp
+  apps/cmd_scene.cpp
   apps/study_report.cpp
   apps/report_writer.cpp
   apps/checkpoint_file.cpp

@@ -1,4 +1,4 @@
-// nlgran: one program for demo / run / predict / compare / fit-local.
+// nlgran: one program for demo / run / predict / compare / fit-local / study / scene.
 #include <omp.h>
 
 #include <algorithm>
@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
   nlgran::apps::add_compare_command(app, action);
   nlgran::apps::add_fit_local_command(app, action);
   nlgran::apps::add_study_command(app, action);
+  nlgran::apps::add_scene_command(app, action);
   std::string names;
   bool known = false;
   for (const CLI::App* sub : app.get_subcommands({})) {

@@ -6,6 +6,8 @@
 #include <fstream>
 #include <iterator>
 
+#include <H5DSpublic.h>
+
 #include "core/atomic_file.h"
 #include "core/checksum.h"
 #include "core/error.h"
@@ -223,6 +225,9 @@ void Handle::write(const std::string& name, const std::vector<double>& v, std::s
 void Handle::write(const std::string& name, const std::vector<std::int64_t>& v, std::size_t rows) {
   write_any(*this, H5T_NATIVE_INT64, name, v.data(), v.size(), rows);
 }
+void Handle::write(const std::string& name, const std::vector<std::int8_t>& v) {
+  write_any(*this, H5T_NATIVE_INT8, name, v.data(), v.size(), 0);
+}
 void Handle::write_scalar(const std::string& name, double v) {
   Space space{H5Screate(H5S_SCALAR)};
   Set set{H5Dcreate2(id_, name.c_str(), H5T_NATIVE_DOUBLE, space.id, H5P_DEFAULT, H5P_DEFAULT,
@@ -231,15 +236,47 @@ void Handle::write_scalar(const std::string& name, double v) {
     fail("cannot write dataset " + name);
 }
 
-void Handle::attribute(const std::string& name, const std::string& v) {
+/// A scalar attribute holding `v` as a variable-length UTF-8 string (h5py reads it as str).
+static bool write_string_attribute(hid_t object, const std::string& name, const std::string& v) {
   Type type{H5Tcopy(H5T_C_S1)};
-  H5Tset_size(type.id, v.empty() ? 1 : v.size());
-  H5Tset_strpad(type.id, H5T_STR_NULLTERM);
+  if (type.id < 0 || H5Tset_size(type.id, H5T_VARIABLE) < 0 || H5Tset_cset(type.id, H5T_CSET_UTF8) < 0)
+    return false;
   Space space{H5Screate(H5S_SCALAR)};
-  Attr a{H5Acreate2(id_, name.c_str(), type.id, space.id, H5P_DEFAULT, H5P_DEFAULT)};
-  const char* data = v.empty() ? "" : v.c_str();
-  if (a.id < 0 || H5Awrite(a.id, type.id, data) < 0) fail("cannot write attribute " + name);
+  Attr a{H5Acreate2(object, name.c_str(), type.id, space.id, H5P_DEFAULT, H5P_DEFAULT)};
+  const char* data = v.c_str();
+  return a.id >= 0 && H5Awrite(a.id, type.id, &data) >= 0;
 }
+
+void Handle::attribute(const std::string& name, const std::string& v) {
+  if (!write_string_attribute(id_, name, v)) fail("cannot write attribute " + name);
+}
+
+bool Handle::is_dataset(const std::string& name) const {
+  if (!has(name)) return false;
+  H5O_info_t info;
+  return H5Oget_info_by_name2(id_, name.c_str(), &info, H5O_INFO_BASIC, H5P_DEFAULT) >= 0 &&
+         info.type == H5O_TYPE_DATASET;
+}
+
+void Handle::describe(const std::string& dataset, const std::string& units, const std::string& description) {
+  Set set{H5Dopen2(id_, dataset.c_str(), H5P_DEFAULT)};
+  if (set.id < 0 || !write_string_attribute(set.id, "units", units) ||
+      !write_string_attribute(set.id, "description", description))
+    fail("cannot describe dataset " + dataset);
+}
+
+void Handle::make_scale(const std::string& dataset, const std::string& label) {
+  Set set{H5Dopen2(id_, dataset.c_str(), H5P_DEFAULT)};
+  if (set.id < 0 || H5DSset_scale(set.id, label.c_str()) < 0) fail("cannot make " + dataset + " a dimension scale");
+}
+
+void Handle::attach_scale(const std::string& dataset, const std::string& scale, unsigned dim) {
+  Set set{H5Dopen2(id_, dataset.c_str(), H5P_DEFAULT)};
+  Set s{H5Dopen2(id_, scale.c_str(), H5P_DEFAULT)};
+  if (set.id < 0 || s.id < 0 || H5DSattach_scale(set.id, s.id, dim) < 0)
+    fail("cannot attach the dimension scale " + scale + " to " + dataset);
+}
+
 void Handle::attribute(const std::string& name, double v) {
   Space space{H5Screate(H5S_SCALAR)};
   Attr a{H5Acreate2(id_, name.c_str(), H5T_NATIVE_DOUBLE, space.id, H5P_DEFAULT, H5P_DEFAULT)};

@@ -1,6 +1,6 @@
 #pragma once
 // A thin RAII layer over the HDF5 C API (serial build): files, groups, 1D/2D datasets and
-// scalar attributes. Errors become InputError naming the file and the object.
+// scalar attributes (strings as variable-length UTF-8), units, descriptions and dimension scales. Errors become InputError naming the file and the object.
 // Written files use the HDF5 1.8 object format (attributes of any size: the scene text) and
 // store every non-empty dataset chunked with the Fletcher32 checksum, so a damaged file is
 // refused on reading instead of read as numbers. A written file is built in memory (HDF5's core
@@ -39,7 +39,15 @@ class Handle {
 
   void write(const std::string& name, const std::vector<double>& v, std::size_t rows = 0);
   void write(const std::string& name, const std::vector<std::int64_t>& v, std::size_t rows = 0);
+  void write(const std::string& name, const std::vector<std::int8_t>& v);  ///< flags 0/1
   void write_scalar(const std::string& name, double v);
+  /// The `units` and `description` attributes of a dataset of this group.
+  void describe(const std::string& dataset, const std::string& units, const std::string& description);
+  /// Make a 1D dataset a dimension scale; attach one (a path from this group, or absolute) to
+  /// dimension `dim` of a dataset (h5py: dataset.dims[dim][0]).
+  void make_scale(const std::string& dataset, const std::string& label);
+  void attach_scale(const std::string& dataset, const std::string& scale, unsigned dim);
+  bool is_dataset(const std::string& name) const;
   void attribute(const std::string& name, const std::string& v);
   void attribute(const std::string& name, double v);
   void attribute(const std::string& name, std::int64_t v);

@@ -1,11 +1,30 @@
 #include "core/prediction_file.h"
 
+#include <cmath>
+#include <filesystem>
+
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/h5_file.h"
+#include "core/quantities.h"
 #include "core/run_file.h"
 
 namespace nlgran {
+
+namespace {
+/// Solver statistics that count something (written as integers); the others are residuals and
+/// positions.
+bool is_counter_stat(const std::string& k) {
+  return k == "steps" || k == "newton_iterations" || k == "jacobian_evaluations" ||
+         k == "residual_evaluations" || k == "tau_iterations" || k == "yield_points";
+}
+std::string absolute_path(const std::string& path) {
+  if (path.empty()) return path;
+  std::error_code ec;
+  const std::filesystem::path p = std::filesystem::absolute(path, ec);
+  return ec ? path : p.lexically_normal().string();
+}
+}  // namespace
 
 void write_prediction_file(const std::string& path, const Scene& scene,
                            const std::string& stress_source, const std::string& run_path,
@@ -13,9 +32,9 @@ void write_prediction_file(const std::string& path, const Scene& scene,
                            const std::vector<ConvergenceRow>& convergence) {
   write_atomically(path, "prediction file", [&](const std::string& tmp) {
     h5::Handle f = h5::create_file(tmp, path);
-    write_file_header(f, kPredictionFormat, scene);
+    write_file_header(f, kPredictionFormat, scene, 1);  // the continuum solvers are serial
     f.attribute("stress_source", stress_source);
-    f.attribute("run", run_path);
+    f.attribute("run", absolute_path(run_path));
     {
       h5::Handle all = f.group("models");
       for (const ModelPrediction& m : models) {
@@ -34,22 +53,37 @@ void write_prediction_file(const std::string& path, const Scene& scene,
         g.attribute("converged", std::int64_t(m.converged ? 1 : 0));
         g.attribute("runtime_seconds", m.runtime_seconds);
         g.attribute("grid", std::int64_t(m.y.empty() ? 0 : m.y.size() - 1));
-        for (const auto& [k, v] : m.stats) g.attribute("stat_" + k, v);
+        for (const auto& [k, v] : m.stats) {
+          if (is_counter_stat(k))
+            g.attribute("stat_" + k, std::int64_t(std::llround(v)));
+          else
+            g.attribute("stat_" + k, v);
+        }
         for (const auto& [k, v] : m.parameters) g.attribute(k, v);
         for (const auto& [k, v] : m.text_parameters) g.attribute(k, v);
+        std::vector<std::string> along_y;
+        for (const std::string& name : g.children())
+          if (name != "y" && g.is_dataset(name)) along_y.push_back(name);
+        describe_group(g, "models", prediction_quantity);
+        if (!m.y.empty()) attach_to_scale(g, "y", "y", along_y, 0);
         if (!m.transient.t.empty()) {
           h5::Handle t = g.group("transient");
           t.write("t", m.transient.t);
           t.write("fluidity", m.transient.fluidity, m.transient.t.size());
+          describe_group(t, "transient", prediction_quantity);
+          t.make_scale("t", "t");
+          t.attach_scale("fluidity", "t", 0);
+          if (!m.y.empty()) t.attach_scale("fluidity", "/models/" + m.model + "/y", 1);
         }
       }
     }
     if (!convergence.empty()) {
       h5::Handle c = f.group("convergence");
-      std::vector<double> grid, runtime, error, order;
+      std::vector<std::int64_t> grid;
+      std::vector<double> runtime, error, order;
       for (std::size_t k = 0; k < convergence.size(); ++k) {
         const ConvergenceRow& r = convergence[k];
-        grid.push_back(r.grid);
+        grid.push_back(std::int64_t(r.grid));
         runtime.push_back(r.runtime_seconds);
         error.push_back(r.error);
         order.push_back(r.order);
@@ -60,6 +94,7 @@ void write_prediction_file(const std::string& path, const Scene& scene,
       c.write("runtime_seconds", runtime);
       c.write("error", error);
       c.write("order", order);
+      describe_group(c, "convergence", prediction_quantity);
     }
     f.close();
   });

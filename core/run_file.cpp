@@ -7,11 +7,14 @@
 #include "core/error.h"
 #include "core/h5_file.h"
 #include "core/provenance.h"
+#include "core/quantities.h"
 
 namespace nlgran {
 
-void write_file_header(h5::Handle& f, const std::string& format, const Scene& scene) {
+void write_file_header(h5::Handle& f, const std::string& format, const Scene& scene, int threads) {
   f.attribute("format", format);
+  f.attribute("units", std::string(kUnitSystem));
+  f.attribute("threads", std::int64_t(threads));
   f.attribute("geometry", geometry_key(scene.geometry));
   f.attribute("scene", scene.source_text);
   f.attribute("name", scene.name);
@@ -21,10 +24,24 @@ void write_file_header(h5::Handle& f, const std::string& format, const Scene& sc
   f.attribute("date", utc_now());
 }
 
+void describe_group(h5::Handle& g, const std::string& group, QuantityLookup lookup) {
+  for (const std::string& name : g.children()) {
+    if (!g.is_dataset(name)) continue;
+    const std::optional<Quantity> q = lookup(group, name);
+    g.describe(name, q ? q->units : "unknown", q ? q->description : "(undocumented quantity)");
+  }
+}
+
+void attach_to_scale(h5::Handle& g, const std::string& scale, const std::string& label,
+                     const std::vector<std::string>& datasets, unsigned dim) {
+  g.make_scale(scale, label);
+  for (const std::string& name : datasets) g.attach_scale(name, scale, dim);
+}
+
 void write_run_file(const std::string& path, const Scene& scene, const RunData& data) {
   write_atomically(path, "run file", [&](const std::string& tmp) {
     h5::Handle f = h5::create_file(tmp, path);
-    write_file_header(f, kRunFormat, scene);
+    write_file_header(f, kRunFormat, scene, data.stats.threads);
     {
       h5::Handle r = f.group("run");
       const RunStats& s = data.stats;
@@ -41,14 +58,26 @@ void write_run_file(const std::string& path, const Scene& scene, const RunData& 
       for (const auto& w : data.warnings) warnings += (warnings.empty() ? "" : "\n") + w;
       r.attribute("warnings", warnings);
     }
+    const std::size_t strips = data.profiles.y.size();
     {
       h5::Handle p = f.group("profiles");
       p.write("y", data.profiles.y);
+      std::vector<std::string> along_y;
       for (const auto& [name, col] : data.profiles.columns) {
+        if (is_flag_column(name)) {
+          std::vector<std::int8_t> flag;
+          for (double v : col.value) flag.push_back(v != 0 ? 1 : 0);
+          p.write(name, flag);
+          along_y.push_back(name);
+          continue;
+        }
         p.write(name, col.value);
         p.write(name + "_err", col.err);
         p.write(name + "_count", col.count);
+        along_y.insert(along_y.end(), {name, name + "_err", name + "_count"});
       }
+      describe_group(p, "profiles", run_quantity);
+      if (strips > 0) attach_to_scale(p, "y", "y (strip centre)", along_y, 0);
     }
     {
       h5::Handle m = f.group("msd");
@@ -58,9 +87,19 @@ void write_run_file(const std::string& path, const Scene& scene, const RunData& 
       m.write("count", data.msd.count, rows);
       m.write("bulk_value", data.msd.bulk_value);
       m.write("bulk_count", data.msd.bulk_count);
+      std::vector<std::string> by_strip = {"value", "count"};
       if (!data.msd.alpha.empty()) {
         m.write("alpha", data.msd.alpha, rows);
         m.write("alpha_err", data.msd.alpha_err, rows);
+        by_strip.insert(by_strip.end(), {"alpha", "alpha_err"});
+      }
+      describe_group(m, "msd", run_quantity);
+      if (!data.msd.t.empty()) {
+        attach_to_scale(m, "t", "lag t", by_strip, 1);
+        // bulk_value and bulk_count are 1D: their lag is dimension 0
+        for (const char* bulk : {"bulk_value", "bulk_count"}) m.attach_scale(bulk, "t", 0);
+        if (strips > 0 && std::size_t(data.msd.strips) == strips)
+          for (const std::string& name : by_strip) m.attach_scale(name, "/profiles/y", 0);
       }
     }
     if (!data.bulk.empty()) {
@@ -70,6 +109,7 @@ void write_run_file(const std::string& path, const Scene& scene, const RunData& 
         b.write_scalar(name + "_err", v.err);
       }
       for (const auto& [name, v] : data.diffusivity_window) b.attribute("diffusivity_" + name, v);
+      describe_group(b, "bulk", run_quantity);
     }
     {
       h5::Handle st = f.group("steadiness");
@@ -82,19 +122,28 @@ void write_run_file(const std::string& path, const Scene& scene, const RunData& 
     }
     {
       h5::Handle s = f.group("series");
-      for (const auto& [name, v] : data.series) s.write(name, v);
+      std::vector<std::string> along_t;
+      for (const auto& [name, v] : data.series) {
+        s.write(name, v);
+        if (name != "t") along_t.push_back(name);
+      }
+      describe_group(s, "series", run_quantity);
+      if (data.series.count("t") && !data.series.at("t").empty()) attach_to_scale(s, "t", "t", along_t, 0);
     }
     if (!data.trajectory_t.empty()) {
       h5::Handle t = f.group("trajectory");
       t.write("t", data.trajectory_t);
       t.write("x", data.trajectory_x, data.trajectory_t.size());
       t.write("y", data.trajectory_y, data.trajectory_t.size());
+      describe_group(t, "trajectory", run_quantity);
+      attach_to_scale(t, "t", "t", {"x", "y"}, 0);
     }
     if (!data.event_t.empty()) {
       h5::Handle e = f.group("events");
       e.write("t", data.event_t);
       e.write("grain", data.event_grain);
       e.write("y", data.event_y);
+      describe_group(e, "events", run_quantity);
     }
     f.close();
   });
@@ -149,9 +198,11 @@ RunFile read_run_file(const std::string& path) {
   out.path = path;
   const RunReader check(path);
   h5::Handle f = h5::open_file(path);
-  if (!f.has_attribute("format") || f.read_string_attribute("format") != kRunFormat)
-    throw InputError(path + ": not an nlgran run file (attribute format != \"" + kRunFormat +
-                     "\")");
+  const std::string format = f.has_attribute("format") ? f.read_string_attribute("format") : "";
+  if (format != kRunFormat && format != kRunFormatV1)
+    throw InputError(path + ": not an nlgran run file (attribute format is neither \"" + kRunFormat +
+                     "\" nor \"" + kRunFormatV1 + "\")");
+  const bool v1 = format == kRunFormatV1;
   out.geometry = f.read_string_attribute("geometry");
   out.scene_text = f.read_string_attribute("scene");
   if (f.has_attribute("version")) out.version = f.read_string_attribute("version");
@@ -182,6 +233,16 @@ RunFile read_run_file(const std::string& path) {
     for (const auto& name : p.children()) {
       if (name == "y" || ends_with(name, "_err") || ends_with(name, "_count")) continue;
       ProfileColumn col;
+      if (!v1 && is_flag_column(name)) {  // 0/1, no error; its count is the diffusivity's
+        col.value = check.exactly(p, "profiles", name, n, "strips");
+        for (double v : col.value)
+          if (v != 0 && v != 1) check.fail("/profiles/" + name, "holds a flag that is not 0 or 1");
+        col.err.assign(n, 0.0);
+        col.count = p.has("diffusivity_count") ? check.counts(p, "profiles", "diffusivity_count", n, "strips")
+                                                : std::vector<std::int64_t>(n, 0);
+        d.profiles.columns[name] = std::move(col);
+        continue;
+      }
       col.value = check.exactly(p, "profiles", name, n, "strips");
       col.err = check.exactly(p, "profiles", name + "_err", n, "strips");
       col.count = check.counts(p, "profiles", name + "_count", n, "strips");
@@ -227,12 +288,13 @@ RunFile read_run_file(const std::string& path) {
     for (const auto& attribute : st.attribute_names()) {
       if (!ends_with(attribute, "_change")) continue;
       const std::string n = attribute.substr(0, attribute.size() - 7);
+      const std::string as = v1 && n == "mu" ? "mu_contact" : n;  // renamed in version 2
       SeriesTrend tr;
       tr.mean = st.read_double_attribute(n + "_mean");
       tr.change = st.read_double_attribute(n + "_change");
       tr.change_err = st.read_double_attribute(n + "_change_err");
       tr.steady = tr.within_errors();
-      d.steadiness[n] = tr;
+      d.steadiness[as] = tr;
     }
   }
   if (f.has("series")) {
@@ -243,7 +305,9 @@ RunFile read_run_file(const std::string& path) {
       d.series["t"] = s.read_doubles("t");
       const std::size_t n = d.series["t"].size();
       for (const auto& name : names)
-        if (name != "t") d.series[name] = check.exactly(s, "series", name, n, "times in /series/t");
+        if (name != "t")
+          d.series[v1 && name == "mu" ? "mu_contact" : name] =
+              check.exactly(s, "series", name, n, "times in /series/t");
     }
   }
   return out;

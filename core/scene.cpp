@@ -1,6 +1,7 @@
 #include "core/scene.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -9,6 +10,7 @@
 #include <set>
 #include <stdexcept>
 #include <sstream>
+#include <type_traits>
 #include <vector>
 
 #include <toml++/toml.h>
@@ -74,6 +76,7 @@ struct KeySpec {
   std::string meaning;  ///< unit and meaning, for messages
   std::function<void(Scene&, const toml::node&)> assign;
   std::vector<std::string> choices = {};  ///< for text keys with a fixed set of values
+  std::function<std::string(const Scene&)> show = nullptr;  ///< the key's value in a scene, as TOML
 
   std::string full() const { return table.empty() ? key : table + "." + key; }
   std::string range() const {
@@ -94,28 +97,43 @@ struct KeySpec {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
 
-template <class F>
-std::function<void(Scene&, const toml::node&)> real_to(F member_ref) {
-  return [member_ref](Scene& s, const toml::node& n) {
-    member_ref(s) = n.is_integer() ? double(n.as_integer()->get()) : n.as_floating_point()->get();
-  };
+std::string toml_number(double v) {
+  std::ostringstream o;
+  o.precision(10);
+  o << v;
+  std::string t = o.str();
+  if (t.find_first_of(".eEn") == std::string::npos) t += ".0";  // a TOML float, not an integer
+  return t;
 }
-template <class F>
-std::function<void(Scene&, const toml::node&)> int_to(F member_ref) {
-  return [member_ref](Scene& s, const toml::node& n) { member_ref(s) = n.as_integer()->get(); };
-}
+std::string toml_string(const std::string& v) { return "\"" + v + "\""; }
 
+// `member` maps a Scene to the field a key sets: the key's assignment and its printed value.
+template <class F>
 KeySpec real(std::string table, std::string key, double lo, bool lo_open, double hi, bool hi_open,
-             unsigned geoms, Required req, std::string meaning,
-             std::function<void(Scene&, const toml::node&)> assign) {
-  return {std::move(table), std::move(key), Kind::real, lo, hi, lo_open, hi_open,
-          geoms, req, std::move(meaning), std::move(assign)};
+             unsigned geoms, Required req, std::string meaning, F member) {
+  KeySpec k{std::move(table), std::move(key), Kind::real, lo, hi, lo_open, hi_open, geoms, req, std::move(meaning),
+            [member](Scene& s, const toml::node& n) {
+              member(s) = n.is_integer() ? double(n.as_integer()->get()) : n.as_floating_point()->get();
+            }};
+  k.show = [member](const Scene& s) { Scene c = s; return toml_number(member(c)); };
+  return k;
 }
-KeySpec integer(std::string table, std::string key, double lo, double hi, unsigned geoms,
-                Required req, std::string meaning,
-                std::function<void(Scene&, const toml::node&)> assign) {
-  return {std::move(table), std::move(key), Kind::integer, lo, hi, false, false,
-          geoms, req, std::move(meaning), std::move(assign)};
+template <class F>
+KeySpec integer(std::string table, std::string key, double lo, double hi, unsigned geoms, Required req,
+                std::string meaning, F member) {
+  KeySpec k{std::move(table), std::move(key), Kind::integer, lo, hi, false, false, geoms, req, std::move(meaning),
+            [member](Scene& s, const toml::node& n) { member(s) = std::remove_reference_t<decltype(member(s))>(n.as_integer()->get()); }};
+  k.show = [member](const Scene& s) { Scene c = s; return std::to_string(member(c)); };
+  return k;
+}
+template <class F>
+KeySpec text(std::string table, std::string key, unsigned geoms, std::string meaning, F member,
+             std::vector<std::string> choices) {
+  KeySpec k{std::move(table), std::move(key), Kind::text, 0, 0, false, false, geoms, Required::never,
+            std::move(meaning), [member](Scene& s, const toml::node& n) { member(s) = n.as_string()->get(); },
+            std::move(choices)};
+  k.show = [member](const Scene& s) { Scene c = s; return toml_string(member(c)); };
+  return k;
 }
 
 const std::vector<KeySpec>& schema() {
@@ -125,130 +143,123 @@ const std::vector<KeySpec>& schema() {
     k.push_back({"", "geometry", Kind::text, 0, 0, false, false, ALL, R::never, "flow geometry",
                  nullptr, geometry_keys()});
     k.push_back({"", "name", Kind::text, 0, 0, false, false, ALL, R::never, "scene name",
-                 [](Scene& s, const toml::node& n) { s.name = n.as_string()->get(); }});
+                 [](Scene& s, const toml::node& n) { s.name = n.as_string()->get(); }, {},
+                 [](const Scene& s) { return toml_string(s.name); }});
     k.push_back(integer("", "seed", 0, 9.2e18, ALL, R::never, "random seed",
-                        int_to([](Scene& s) -> std::uint64_t& { return s.seed; })));
+                        [](Scene& s) -> std::uint64_t& { return s.seed; }));
     // [grains]
-    k.push_back({"grains", "contact", Kind::text, 0, 0, false, false, ALL, R::never, "contact law",
-                 [](Scene& s, const toml::node& n) { s.grains.contact = n.as_string()->get(); },
-                 {"linear", "hertz"}});
+    k.push_back(text("grains", "contact", ALL, "contact law", [](Scene& s) -> std::string& { return s.grains.contact; },
+                     {"linear", "hertz"}));
     k.push_back(real("grains", "polydispersity", 0, false, 0.5, true, ALL, R::never,
                      "p: diameters uniform in [(1-p)d, (1+p)d]",
-                     real_to([](Scene& s) -> double& { return s.grains.polydispersity; })));
+                     [](Scene& s) -> double& { return s.grains.polydispersity; }));
     k.push_back(real("grains", "friction", 0, false, 10, false, ALL, R::never,
                      "Coulomb friction mu_g",
-                     real_to([](Scene& s) -> double& { return s.grains.friction; })));
+                     [](Scene& s) -> double& { return s.grains.friction; }));
     k.push_back(real("grains", "restitution", 0, true, 1, false, ALL, R::never,
                      "normal restitution e",
-                     real_to([](Scene& s) -> double& { return s.grains.restitution; })));
+                     [](Scene& s) -> double& { return s.grains.restitution; }));
     k.push_back(real("grains", "stiffness", 10, false, 1e8, false, ALL, R::never,
                      "E / P_w (softer grains overlap by more than 0.1 d)",
-                     real_to([](Scene& s) -> double& { return s.grains.stiffness; })));
+                     [](Scene& s) -> double& { return s.grains.stiffness; }));
     k.push_back(real("grains", "tangential_ratio", 0, false, 1, false, ALL, R::never,
                      "k_t / k_n",
-                     real_to([](Scene& s) -> double& { return s.grains.tangential_ratio; })));
+                     [](Scene& s) -> double& { return s.grains.tangential_ratio; }));
     // [box]
     k.push_back(real("box", "height", 1, false, 1e5, false, ALL, R::dem_and_model,
                      "H/d (inclined_plane: the layer's thickness; the other geometries at least 5)",
-                     real_to([](Scene& s) -> double& { return s.box.height; })));
+                     [](Scene& s) -> double& { return s.box.height; }));
     k.push_back(real("box", "length", 5, false, 1e5, false, ALL, R::dem, "L/d",
-                     real_to([](Scene& s) -> double& { return s.box.length; })));
+                     [](Scene& s) -> double& { return s.box.length; }));
     k.push_back(real("box", "packing_fraction", 0.1, false, 0.84, false, ALL, R::never,
                      "area fraction of the generated loose packing",
-                     real_to([](Scene& s) -> double& { return s.box.packing_fraction; })));
+                     [](Scene& s) -> double& { return s.box.packing_fraction; }));
     // [drive]
     k.push_back(real("drive", "inertial_number", 0, true, 1, false, PS, R::dem_and_model,
                      "imposed inertial number I",
-                     real_to([](Scene& s) -> double& { return s.drive.inertial_number; })));
+                     [](Scene& s) -> double& { return s.drive.inertial_number; }));
     k.push_back(real("drive", "wall_velocity", 0, true, 100, false, PSG, R::dem_and_model,
                      "v_w sqrt(rho/P_w)",
-                     real_to([](Scene& s) -> double& { return s.drive.wall_velocity; })));
+                     [](Scene& s) -> double& { return s.drive.wall_velocity; }));
     k.push_back(real("drive", "gravity", 0, false, 10, false, PSG | PF, R::dem_and_model,
                      "G = rho g d / P_w",
-                     real_to([](Scene& s) -> double& { return s.drive.gravity; })));
+                     [](Scene& s) -> double& { return s.drive.gravity; }));
     k.push_back(real("drive", "angle", 0, true, 90, true, IP, R::dem_and_model,
                      "inclination of the plane from the horizontal, degrees",
-                     real_to([](Scene& s) -> double& { return s.drive.angle; })));
+                     [](Scene& s) -> double& { return s.drive.angle; }));
     k.push_back(real("drive", "start_angle", 0, true, 90, true, IP, R::never,
                      "angle of the first drive.start_time (a flowing start for a stopping test), degrees",
-                     real_to([](Scene& s) -> double& { return s.drive.start_angle; })));
+                     [](Scene& s) -> double& { return s.drive.start_angle; }));
     k.push_back(real("drive", "start_time", 0, false, 1e9, false, IP, R::never,
                      "sqrt(d/g) at drive.start_angle from the start of the drive",
-                     real_to([](Scene& s) -> double& { return s.drive.start_time; })));
+                     [](Scene& s) -> double& { return s.drive.start_time; }));
     // [run]
     k.push_back(real("run", "warmup", 0, false, 1e9, false, ALL, R::never, "t_i before measuring",
-                     real_to([](Scene& s) -> double& { return s.run.warmup; })));
+                     [](Scene& s) -> double& { return s.run.warmup; }));
     k.push_back(real("run", "duration", 0, true, 1e9, false, ALL, R::dem, "t_i measured",
-                     real_to([](Scene& s) -> double& { return s.run.duration; })));
+                     [](Scene& s) -> double& { return s.run.duration; }));
     k.push_back(real("run", "dt_fraction", 0, true, 0.1, false, ALL, R::never,
                      "time step / collision time; above 0.1 a collision spans fewer than 10 steps",
-                     real_to([](Scene& s) -> double& { return s.run.dt_fraction; })));
+                     [](Scene& s) -> double& { return s.run.dt_fraction; }));
     k.push_back(real("run", "checkpoint_every", 0, true, 1e9, false, ALL, R::never,
                      "wall-clock seconds",
-                     real_to([](Scene& s) -> double& { return s.run.checkpoint_every; })));
+                     [](Scene& s) -> double& { return s.run.checkpoint_every; }));
     // [measure]
     k.push_back(real("measure", "bin_width", 0.05, false, 1e4, false, ALL, R::never, "strip width in d",
-                     real_to([](Scene& s) -> double& { return s.measure.bin_width; })));
+                     [](Scene& s) -> double& { return s.measure.bin_width; }));
     k.push_back(integer("measure", "msd_origins", 1, 100000, ALL, R::never, "MSD reference times",
-                        int_to([](Scene& s) -> int& { return s.measure.msd_origins; })));
+                        [](Scene& s) -> int& { return s.measure.msd_origins; }));
     k.push_back(integer("measure", "msd_lags", 4, 1000, ALL, R::never, "log-spaced MSD lags",
-                        int_to([](Scene& s) -> int& { return s.measure.msd_lags; })));
+                        [](Scene& s) -> int& { return s.measure.msd_lags; }));
     k.push_back(real("measure", "trajectory_every", 0, false, 1e9, false, ALL, R::never,
                      "t_i between frames, 0 = off",
-                     real_to([](Scene& s) -> double& { return s.measure.trajectory_every; })));
+                     [](Scene& s) -> double& { return s.measure.trajectory_every; }));
     k.push_back({"measure", "cage_events", Kind::boolean, 0, 0, false, false, ALL, R::never,
                  "record cage escapes",
-                 [](Scene& s, const toml::node& n) { s.measure.cage_events = n.as_boolean()->get(); }});
+                 [](Scene& s, const toml::node& n) { s.measure.cage_events = n.as_boolean()->get(); }, {},
+                 [](const Scene& s) { return std::string(s.measure.cage_events ? "true" : "false"); }});
     k.push_back(real("measure", "cage_radius", 0, true, 10, false, ALL, R::never, "in d",
-                     real_to([](Scene& s) -> double& { return s.measure.cage_radius; })));
-    k.push_back({"measure", "msd_frame", Kind::text, 0, 0, false, false, ALL, R::never,
-                 "frame of the MSD displacements",
-                 [](Scene& s, const toml::node& n) { s.measure.msd_frame = n.as_string()->get(); },
-                 {"breathing", "lab"}});
+                     [](Scene& s) -> double& { return s.measure.cage_radius; }));
+    k.push_back(text("measure", "msd_frame", ALL, "frame of the MSD displacements", [](Scene& s) -> std::string& { return s.measure.msd_frame; },
+                     {"breathing", "lab"}));
     k.push_back(integer("measure", "shear_rate_strips", 1, 5, ALL, R::never,
                         "strips on each side of the shear-rate slope",
-                        int_to([](Scene& s) -> int& { return s.measure.shear_rate_strips; })));
+                        [](Scene& s) -> int& { return s.measure.shear_rate_strips; }));
     k.push_back(real("measure", "caging_alpha", 0, true, 1, true, ALL, R::never,
                      "MSD exponent below which a strip is caged",
-                     real_to([](Scene& s) -> double& { return s.measure.caging_alpha; })));
+                     [](Scene& s) -> double& { return s.measure.caging_alpha; }));
     // [model]
     k.push_back(real("model", "mu_s", 0, false, 2, false, ALL, R::never, "yield stress ratio",
-                     real_to([](Scene& s) -> double& { return s.model.mu_s; })));
+                     [](Scene& s) -> double& { return s.model.mu_s; }));
     k.push_back(real("model", "b", 0, true, 100, false, ALL, R::never, "local-law slope",
-                     real_to([](Scene& s) -> double& { return s.model.b; })));
-    k.push_back({"model", "local_law", Kind::text, 0, 0, false, false, ALL, R::never,
-                 "form of the local law mu(I)",
-                 [](Scene& s, const toml::node& n) { s.model.local_law = n.as_string()->get(); },
-                 {"linear", "jop"}});
+                     [](Scene& s) -> double& { return s.model.b; }));
+    k.push_back(text("model", "local_law", ALL, "form of the local law mu(I)", [](Scene& s) -> std::string& { return s.model.local_law; },
+                     {"linear", "jop"}));
     k.push_back(real("model", "mu_2", 0, true, 10, false, ALL, R::never, "jop law: mu as I -> infinity",
-                     real_to([](Scene& s) -> double& { return s.model.mu_2; })));
+                     [](Scene& s) -> double& { return s.model.mu_2; }));
     k.push_back(real("model", "I_0", 0, true, 100, false, ALL, R::never, "jop law: I half-way from mu_s to mu_2",
-                     real_to([](Scene& s) -> double& { return s.model.I_0; })));
+                     [](Scene& s) -> double& { return s.model.I_0; }));
     k.push_back(real("model", "A", 0, false, 100, false, ALL, R::never, "non-local amplitude",
-                     real_to([](Scene& s) -> double& { return s.model.A; })));
+                     [](Scene& s) -> double& { return s.model.A; }));
     k.push_back(real("model", "nu", 0, true, 100, false, ALL, R::never, "gradient model: Bouzid's nu",
-                     real_to([](Scene& s) -> double& { return s.model.nu; })));
+                     [](Scene& s) -> double& { return s.model.nu; }));
     k.push_back(real("model", "t0", 0, true, 1e6, false, ALL, R::never, "fluidity time scale",
-                     real_to([](Scene& s) -> double& { return s.model.t0; })));
-    k.push_back({"model", "wall_bc", Kind::text, 0, 0, false, false, ALL, R::never,
-                 "fluidity wall condition",
-                 [](Scene& s, const toml::node& n) { s.model.wall_bc = n.as_string()->get(); },
-                 {"neumann", "local", "zero"}});
-    k.push_back({"model", "surface_bc", Kind::text, 0, 0, false, false, IP, R::never,
-                 "the non-local models' condition at the free surface",
-                 [](Scene& s, const toml::node& n) { s.model.surface_bc = n.as_string()->get(); },
-                 {"neumann", "local", "zero"}});
+                     [](Scene& s) -> double& { return s.model.t0; }));
+    k.push_back(text("model", "wall_bc", ALL, "fluidity wall condition", [](Scene& s) -> std::string& { return s.model.wall_bc; },
+                     {"neumann", "local", "zero"}));
+    k.push_back(text("model", "surface_bc", IP, "the non-local models' condition at the free surface", [](Scene& s) -> std::string& { return s.model.surface_bc; },
+                     {"neumann", "local", "zero"}));
     k.push_back(real("model", "scaling_A", 0, true, 10, false, ALL, R::never, "A_s of F-",
-                     real_to([](Scene& s) -> double& { return s.model.scaling_A; })));
+                     [](Scene& s) -> double& { return s.model.scaling_A; }));
     k.push_back(real("model", "scaling_B", 0, false, 10, false, ALL, R::never, "B_s of F-",
-                     real_to([](Scene& s) -> double& { return s.model.scaling_B; })));
+                     [](Scene& s) -> double& { return s.model.scaling_B; }));
     k.push_back(real("model", "diffusivity_coefficient", 0, true, 10, false, ALL, R::never,
                      "k_D in D = k_D d^2 shear_rate",
-                     real_to([](Scene& s) -> double& { return s.model.diffusivity_coefficient; })));
+                     [](Scene& s) -> double& { return s.model.diffusivity_coefficient; }));
     k.push_back(real("model", "phi", 0, true, 1, true, ALL, R::never, "packing fraction for statics",
-                     real_to([](Scene& s) -> double& { return s.model.phi; })));
+                     [](Scene& s) -> double& { return s.model.phi; }));
     k.push_back(integer("model", "grid", 3, 1e5, ALL, R::never, "grid cells",
-                        int_to([](Scene& s) -> int& { return s.model.grid; })));
+                        [](Scene& s) -> int& { return s.model.grid; }));
     return k;
   }();
   return keys;
@@ -500,6 +511,88 @@ Scene read_scene(const std::string& path, SceneNeeds needs, const std::vector<st
   std::ostringstream text;
   text << in.rdbuf();
   return parse_scene(text.str(), path, needs, overrides);
+}
+
+std::string scene_template(const std::string& geometry) {
+  const GeometryRow* row = nullptr;
+  auto lower = [](std::string t) {
+    for (char& c : t) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return t;
+  };
+  for (const auto& r : kGeometries)
+    if (lower(geometry) == r.key || lower(geometry) == lower(r.short_name)) row = &r;
+  if (!row)
+    throw InputError("--template: unknown geometry '" + geometry + "' (allowed: " + geometry_list(ALL) +
+                     ", or PS, PSG, PF, IP)");
+  // values for the keys a run requires: the quick scenes' (about ten seconds to a minute on one core)
+  struct Example {
+    const char* key;
+    const char* value;
+  };
+  std::vector<Example> examples = {{"box.height", "20.0"}, {"box.length", "20.0"}, {"run.duration", "400.0"}};
+  std::string about, name;
+  switch (row->geometry) {
+    case Geometry::plane_shear:
+      about = "bi-periodic plane shear (PS) at an imposed inertial number under constant pressure P_w\n"
+              "# (Lees-Edwards boundaries; the cell's height follows the pressure)";
+      examples.push_back({"drive.inertial_number", "0.05"});
+      examples[2].value = "200.0";
+      break;
+    case Geometry::plane_shear_gravity:
+      about = "plane shear with gravity (PSG): grains between rough walls, the top wall moving at v_w\n"
+              "# under the pressure P_w, gravity G across the flow (a yield surface inside the layer)";
+      examples.push_back({"drive.wall_velocity", "0.316"});
+      examples.push_back({"drive.gravity", "0.019"});
+      break;
+    case Geometry::poiseuille:
+      about = "Poiseuille flow (PF): a body force G along the flow between two rough walls held\n"
+              "# at pressure P_w (plug in the middle, shear at the walls)";
+      examples.push_back({"drive.gravity", "0.072"});
+      break;
+    case Geometry::inclined_plane:
+      about = "free-surface flow down a rough inclined plane (units d, rho, g = 1; pressure unit rho g d)";
+      examples = {{"box.height", "12.0"}, {"box.length", "16.0"}, {"run.duration", "100.0"}, {"drive.angle", "22.0"}};
+      break;
+  }
+  const Scene defaults;
+  std::ostringstream o;
+  o << "# An nlgran scene: " << about << ".\n"
+    << "# Written by `nlgran scene --template " << row->key << "`. A commented-out key shows its default:\n"
+    << "# remove the '#' to change it. Lengths in grain diameters d, stresses in the pressure unit,\n"
+    << "# times in inertial times t_i = d sqrt(rho / P). Every key: docs/reference.md in the nlgran\n"
+    << "# repository. Run: nlgran run THIS.toml -o run.h5; predict: nlgran predict THIS.toml -o pred.h5;\n"
+    << "# override any key without editing: --set table.key=value.\n";
+  std::string table = "\n";  // not a table name: forces the first header
+  for (const KeySpec& k : schema()) {
+    if (!(k.geometries & row->bit)) continue;
+    if (k.table != table) {
+      table = k.table;
+      if (!table.empty()) o << "\n[" << table << "]\n";
+    }
+    std::string value, comment = k.meaning;
+    bool set = false;
+    if (k.key == "geometry") {
+      value = toml_string(row->key), set = true, comment = "plane_shear | plane_shear_gravity | poiseuille | inclined_plane";
+    } else if (k.key == "name") {
+      value = toml_string(std::string("my-") + lower(row->short_name)), set = true, comment = "label of the run";
+    } else {
+      for (const Example& e : examples)
+        if (k.full() == e.key) value = e.value, set = true;
+      if (!set) value = k.show ? k.show(defaults) : "";
+      if (k.full() == "drive.start_angle") value = "22.0", comment += "; default: drive.angle";  // -1 stands for it
+      if (set) comment = "required: " + comment;
+      if (k.kind == Kind::real || k.kind == Kind::integer) comment += "; " + k.range();
+      if (!k.choices.empty()) {
+        std::string c;
+        for (const auto& choice : k.choices) c += (c.empty() ? "" : " | ") + choice;
+        comment += ": " + c;
+      }
+    }
+    std::string line = (set ? "" : "# ") + k.key + " = " + value;
+    if (line.size() < 30) line.resize(30, ' ');
+    o << line << "  # " << comment << "\n";
+  }
+  return o.str();
 }
 
 }  // namespace nlgran

@@ -117,4 +117,9 @@ double expected_grain_count(const Scene& scene);
 Scene parse_scene(const std::string& toml_text, const std::string& origin, SceneNeeds needs = {},
                   const std::vector<std::string>& overrides = {});
 
+/// A commented scene for `geometry` (its key or short name: PS, PSG, PF, IP): every key the
+/// geometry uses with its meaning and range; required keys set to the quick scenes' values, the
+/// others commented out at their defaults. Unknown geometry: InputError naming the choices.
+std::string scene_template(const std::string& geometry);
+
 }  // namespace nlgran

@@ -13,6 +13,7 @@
 #include "continuum/run_stress.h"
 #include "core/error.h"
 #include "core/prediction_file.h"
+#include "core/quantities.h"
 #include "core/run_file.h"
 #include "core/scene.h"
 
@@ -29,31 +30,19 @@ py::array_t<std::int64_t> array(const std::vector<std::int64_t>& v) {
   return py::array_t<std::int64_t>(py::ssize_t(v.size()), v.data());
 }
 
-// The unit of a profile, bulk or series quantity, in the geometry's units (d, rho and its
-// pressure unit: P_w, or rho g d on an inclined plane; time t_i = d sqrt(rho / pressure unit)).
-std::string unit_of(const std::string& name) {
-  std::string n = name;
-  for (const char* suffix : {"_err", "_count"})
-    if (n.size() > std::string(suffix).size() && n.compare(n.size() - std::string(suffix).size(), std::string::npos, suffix) == 0)
-      n = n.substr(0, n.size() - std::string(suffix).size());
-  if (name.size() > 6 && name.compare(name.size() - 6, 6, "_count") == 0) return "samples";
-  if (n == "y" || n == "separation" || n == "top_wall_y" || n == "bottom_wall_y") return "d";
-  if (n.rfind("sigma_", 0) == 0 || n == "pressure" || n.find("normal_stress") != std::string::npos) return "pressure unit";
-  if (n == "vx" || n == "vx_transport" || n == "dv" || n == "dvx" || n == "dvy" || n == "mean_vx") return "d / t_i";
-  if (n == "shear_rate" || n == "fluidity") return "1 / t_i";
-  if (n == "diffusivity" || n == "diffusivity_dv") return "d^2 / t_i";
-  if (n == "t" || n.find("_time") != std::string::npos || n.find("t_min") != std::string::npos ||
-      n.find("t_max") != std::string::npos || n == "msd_trusted_until")
-    return "t_i";
-  if (n == "msd" || n == "value" || n == "bulk_value") return "d^2";
-  if (n == "kinetic_energy") return "pressure unit d^2";
-  return "1";
-}
-
-py::dict with_units(const std::map<std::string, py::object>& columns) {
-  py::dict d, units;
-  for (const auto& [k, v] : columns) d[py::str(k)] = v, units[py::str(k)] = unit_of(k);
+// The columns with their units and descriptions, from the table the files are written with
+// (core/quantities.h): d["units"][name], d["descriptions"][name].
+py::dict with_units(const std::map<std::string, py::object>& columns, const std::string& group,
+                    QuantityLookup lookup) {
+  py::dict d, units, descriptions;
+  for (const auto& [k, v] : columns) {
+    d[py::str(k)] = v;
+    const std::optional<Quantity> q = lookup(group, k);
+    units[py::str(k)] = q ? q->units : "unknown";
+    descriptions[py::str(k)] = q ? q->description : "";
+  }
   d["units"] = units;
+  d["descriptions"] = descriptions;
   return d;
 }
 
@@ -133,6 +122,7 @@ py::dict read_run(const std::string& path) {
     profiles["y"] = array(d.profiles.y);
     for (const auto& [k, c] : d.profiles.columns) {
       profiles[k] = array(c.value);
+      if (is_flag_column(k)) continue;  // 0/1, no error bar
       profiles[k + "_err"] = array(c.err);
       profiles[k + "_count"] = array(c.count);
     }
@@ -148,10 +138,10 @@ py::dict read_run(const std::string& path) {
     out["geometry"] = f.geometry;
     out["scene"] = f.scene_text;
     out["version"] = f.version;
-    out["profiles"] = with_units(profiles);
-    out["msd"] = with_units(msd);
-    out["bulk"] = with_units(bulk);
-    out["series"] = with_units(series);
+    out["profiles"] = with_units(profiles, "profiles", run_quantity);
+    out["msd"] = with_units(msd, "msd", run_quantity);
+    out["bulk"] = with_units(bulk, "bulk", run_quantity);
+    out["series"] = with_units(series, "series", run_quantity);
     py::dict run;
     run["grains"] = d.stats.grains, run["steps"] = d.stats.steps, run["dt"] = d.stats.dt;
     run["simulated_time"] = d.stats.simulated_time, run["measured_time"] = d.stats.measured_time;
@@ -176,7 +166,7 @@ py::dict read_prediction(const std::string& path) {
       c["shear_rate"] = array(m.shear_rate), c["inertial_number"] = array(m.inertial_number);
       c["vx"] = array(m.vx), c["diffusivity"] = array(m.diffusivity);
       if (!m.fluidity.empty()) c["fluidity"] = array(m.fluidity);
-      py::dict d = with_units(c);
+      py::dict d = with_units(c, "models", prediction_quantity);
       d["status"] = m.status;
       d["mode"] = m.mode;
       d["runtime_seconds"] = m.runtime_seconds;

@@ -83,7 +83,7 @@ damaged("no_err", drop("profiles/mu_err"))
 damaged("short_err", replace("profiles/mu_err", np.ones(3)))
 damaged("long_t", replace("msd/t", np.arange(1, 200, dtype=float)))
 damaged("msd_shape", replace("msd/value", np.ones(7)))
-damaged("series_short", replace("series/mu", np.ones(2)))
+damaged("series_short", replace("series/mu_contact", np.ones(2)))
 # one flipped bit in a dataset's stored values (found by its Fletcher32 checksum)
 shutil.copy(f"{w}/ref.h5", f"{w}/flipped.h5")
 with h5py.File(f"{w}/ref.h5", "r") as f:
@@ -104,7 +104,7 @@ refused missing_err "missing dataset /profiles/mu_err" predict "$work/ps.toml" -
 refused short_err "/profiles/mu_err has 3 values" predict "$work/ps.toml" --from "$work/short_err.h5" -o "$out"
 refused long_msd_t "/msd/value" predict "$work/ps.toml" --from "$work/long_t.h5" -o "$out"
 refused msd_shape "/msd/value" predict "$work/ps.toml" --from "$work/msd_shape.h5" -o "$out"
-refused series_short "/series/mu has 2 values" predict "$work/ps.toml" --from "$work/series_short.h5" -o "$out"
+refused series_short "/series/mu_contact has 2 values" predict "$work/ps.toml" --from "$work/series_short.h5" -o "$out"
 refused flipped_bit "checksum does not match" predict "$work/ps.toml" --from "$work/flipped.h5" -o "$out"
 refused flipped_bit_sealed "cannot read dataset mu" predict "$work/ps.toml" --from "$work/flipped_sealed.h5" -o "$out"
 out=$work/cmp

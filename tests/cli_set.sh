@@ -13,7 +13,7 @@ ps=$scenes/quick/ps-H20-I0.05.toml
 /usr/bin/python3 - "$work/r.h5" <<'PY' || fail=1
 import sys, h5py
 f = h5py.File(sys.argv[1], "r")
-scene = f.attrs["scene"].decode()
+scene = f.attrs["scene"]
 T, I = f["run"].attrs["measured_time"], f["bulk/inertial_number"][()]
 ok = abs(T - 20) < 0.5 and abs(I - 0.1) < 0.02 and "--set drive.inertial_number=0.1" in scene
 print(("ok  " if ok else "FAIL"), "run --set: measured %.2f t_i, I = %.4f, scene records the overrides: %s" % (T, I, "--set" in scene))

@@ -43,7 +43,12 @@ with h5py.File(os.path.join(work, "p.h5"), "r") as f:
               % ("ok" if worst <= 1e-12 else "FAIL", m, worst))
         if worst > 1e-12:
             bad.append("%s differs by %.2g" % (m, worst))
-    if pred["models"]["ngf"]["units"]["diffusivity"] != "d^2 / t_i":
+    # the module's units are the files' own (the dataset attribute `units`), for every dataset
+    for m in models:
+        for q, u in pred["models"][m]["units"].items():
+            if u != f["models/%s/%s" % (m, q)].attrs["units"]:
+                bad.append("units of %s/%s: %r against the file's %r" % (m, q, u, f["models/%s/%s" % (m, q)].attrs["units"]))
+    if pred["models"]["ngf"]["units"]["diffusivity"] != "d^2/t_i":
         bad.append("units of diffusivity: %r" % pred["models"]["ngf"]["units"]["diffusivity"])
 # read_run: every profile and the MSD exactly as h5py reads them
 run = nlgran.read_run(golden)
@@ -55,7 +60,9 @@ with h5py.File(golden, "r") as f:
         n += 1
     if not np.array_equal(run["msd"]["value"], f["msd/value"][:], equal_nan=True):
         bad.append("read_run msd/value")
-    if run["profiles"]["units"]["shear_rate"] != "1 / t_i" or run["geometry"] != f.attrs["geometry"].decode():
+        if run["profiles"]["units"][k] != f["profiles"][k].attrs["units"]:
+            bad.append("read_run units of profiles/%s" % k)
+    if run["profiles"]["units"]["shear_rate"] != "1/t_i" or run["geometry"] != f.attrs["geometry"]:
         bad.append("read_run units or geometry")
     print("ok   read_run: %d profile datasets and the MSD equal h5py's" % n)
 # bad input

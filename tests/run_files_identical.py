@@ -21,6 +21,10 @@ def items(f):
     return out
 
 
+def scales(dataset):
+    return [[s.name for s in dim.values()] for dim in dataset.dims]
+
+
 def same(a, b):
     a, b = np.asarray(a), np.asarray(b)
     if a.shape != b.shape or a.dtype != b.dtype:
@@ -45,7 +49,10 @@ def main():
                 continue
             if isinstance(obj, h5py.Dataset) and not same(obj[()], other[()]):
                 diffs.append(f"{name}: values differ")
-            keys = set(obj.attrs) | set(other.attrs)
+            if isinstance(obj, h5py.Dataset) and scales(obj) != scales(other):
+                diffs.append(f"{name}: dimension scales {scales(obj)} != {scales(other)}")
+            # the scales' references point into their own file: compared by name above
+            keys = (set(obj.attrs) | set(other.attrs)) - {"DIMENSION_LIST", "REFERENCE_LIST"}
             for key in sorted(keys):
                 if (name, key) in PROCESS:
                     continue

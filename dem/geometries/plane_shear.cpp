@@ -27,7 +27,7 @@ class PlaneShearGeometry {
   static constexpr const char* kTag = "plane_shear";
   static constexpr int kMinCompactionWindows = 0;
   static constexpr const char* kCompactionStress = "pressure";
-  static constexpr const char* kSteadiness[] = {"height", "sigma_yy", "mu", "kinetic_energy"};
+  static constexpr const char* kSteadiness[] = {"height", "sigma_yy", "mu_contact", "kinetic_energy"};
 
   explicit PlaneShearGeometry(const Scene& scene) : scene_(scene), shear_rate_(scene.drive.inertial_number) {
     if (scene.geometry != Geometry::plane_shear)
@@ -97,7 +97,7 @@ class PlaneShearGeometry {
     const double syy = normal_stress(e);
     series["height"].push_back(e.box.height);
     series["sigma_yy"].push_back(syy);
-    series["mu"].push_back(std::fabs(e.contact_stress_xy / area) / syy);
+    series["mu_contact"].push_back(std::fabs(e.contact_stress_xy / area) / syy);
     series["kinetic_energy"].push_back(e.kinetic_energy());
     series["contacts_per_grain"].push_back(2.0 * double(e.contacts) / double(e.grains.size()));
   }
