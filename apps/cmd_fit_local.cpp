@@ -1,4 +1,4 @@
-// nlgran fit-local RUN.h5... [-o FIT.json] [--i-max I]: the local law from PS runs, linear
+// nlgran fit-local RUN.h5... [-o FIT.json] [--plots DIR] [--i-max I]: the local law from PS runs, linear
 // (mu_s + b I) and concave (Jop et al.), with a [model] table for scenes.
 #include <algorithm>
 #include <cmath>
@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "apps/commands.h"
+#include "apps/plot_script.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/json_writer.h"
@@ -17,7 +18,7 @@ namespace nlgran::apps {
 namespace {
 struct FitOptions {
   std::vector<std::string> runs;
-  std::string output;
+  std::string output, plots;
   double i_max = 1e300;
   bool quiet = false;
 };
@@ -30,6 +31,7 @@ std::string fixed4(double v) {
 
 int fit_local_command(const FitOptions& o) {
   if (!o.output.empty()) check_output_path(o.output, "fit", OutputKind::file, o.runs);
+  if (!o.plots.empty()) check_output_path(o.plots, "plots", OutputKind::directory, o.runs);
   std::vector<dem::LocalLawPoint> points;
   for (std::size_t k = 0; k < o.runs.size(); ++k) {
     const std::string& path = o.runs[k];
@@ -124,6 +126,13 @@ int fit_local_command(const FitOptions& o) {
     j.end_object();
     write_text_file(o.output, "fit", j.str());
   }
+  if (!o.plots.empty()) {
+    plot::Figures F(o.plots);
+    plot::local_law_figure(F, "mu_I", "The local law", "mu(I) of the plane-shear runs with both fits", fitted, &fit,
+                           jop.ok ? &jop : nullptr);
+    if (!F.plotted()) std::fprintf(stderr, "nlgran: warning: gnuplot failed or is missing: the script is in %s\n", o.plots.c_str());
+    say("plot: %s/mu_I.png (and .pdf)\n", o.plots.c_str());
+  }
   return 0;
 }
 }  // namespace
@@ -133,6 +142,7 @@ void add_fit_local_command(CLI::App& app, Action& action) {
   CLI::App* cmd = app.add_subcommand("fit-local", "Fit the local law mu(I) (linear and Jop et al.) to plane-shear runs");
   cmd->add_option("runs", opts->runs, "Run files (HDF5) of plane_shear scenes")->required()->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", opts->output, "Write the fits (both laws, the [model] snippet) as JSON");
+  cmd->add_option("--plots", opts->plots, "Draw mu(I) with both fits into this folder (PNG, PDF, data, gnuplot script)");
   cmd->add_flag("-q,--quiet", opts->quiet, "Print nothing on success");
   cmd->add_option("--i-max", opts->i_max, "Fit only the runs with I <= this (the others are listed)")
       ->check(CLI::PositiveNumber);

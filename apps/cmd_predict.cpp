@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "apps/commands.h"
+#include "apps/prediction_plots.h"
 #include "continuum/convergence.h"
 #include "continuum/predict.h"
 #include "continuum/run_stress.h"
@@ -24,6 +25,7 @@ constexpr double kMaxTransient = 1e6;  // t_i: CVODE's step count stays bounded,
 int predict_command(const PredictCliOptions& o) {
   const Scene scene = read_scene(o.scene, SceneNeeds{false, true, o.stress.empty()}, o.set);
   check_output_path(o.output, "prediction file", OutputKind::file, {o.scene, o.from, o.stress});
+  if (!o.plots.empty()) check_output_path(o.plots, "plots", OutputKind::directory, {o.scene, o.from, o.stress});
   if (o.transient != 0 && !(o.transient > 0 && o.transient <= kMaxTransient))
   {
     char text[64];
@@ -104,6 +106,11 @@ int predict_command(const PredictCliOptions& o) {
   }
   write_prediction_file(o.output, scene, given ? "given-stress" : from_run ? "dem-stress" : "scene-stress",
                         given ? o.stress : o.from, predictions, convergence);
+  if (!o.plots.empty()) {
+    plot::Figures F(o.plots);
+    draw_prediction_figures(F, predictions, convergence, from_run ? &run.data.profiles : nullptr);
+    if (!F.plotted()) std::fprintf(stderr, "nlgran: warning: gnuplot failed or is missing: the scripts are in %s\n", o.plots.c_str());
+  }
 
   if (!o.quiet) {
     std::printf("%s: %s stress, %d cells -> %s\n", scene.name.c_str(),
@@ -149,6 +156,8 @@ void add_predict_command(CLI::App& app, Action& action) {
   cmd->add_option("--transient", opts->transient, "ngf-dynamic: record g(y, t) at 48 log-spaced times up to T t_i")
       ->check(CLI::PositiveNumber);
   cmd->add_option("-o,--output", opts->output, "Prediction file (HDF5)")->required();
+  cmd->add_option("--plots", opts->plots,
+                  "Also draw the predictions (and the convergence table, the transient) into this folder (PNG, PDF, data, gnuplot scripts)");
   cmd->add_flag("-q,--quiet", opts->quiet, "Print nothing on success");
   add_set_option(cmd, opts->set);
   cmd->callback([opts, &action] { action = [opts] { return predict_command(*opts); }; });

@@ -25,7 +25,7 @@ struct RunOptions {
   std::vector<std::string> set;  ///< --set table.key=value over the scene's keys
 };
 struct PredictCliOptions {
-  std::string scene, from, stress, output;
+  std::string scene, from, stress, output, plots;
   std::vector<std::string> models;
   int grid = 0;
   bool convergence = false, quiet = false;

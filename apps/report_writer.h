@@ -16,9 +16,6 @@ struct ReportOutput {
   bool plotted = true;  ///< false when gnuplot was not found or failed (scripts are kept)
 };
 
-/// gnuplot NAME.gp in `dir`; false if it failed or gnuplot is missing.
-bool run_gnuplot(const std::string& dir, const std::string& name);
-
 ReportOutput write_report(const std::string& dir, const compare::CompareResult& result, const RunFile& run,
                           const Scene& scene);
 

@@ -8,6 +8,7 @@
 #include <map>
 #include <sstream>
 
+#include "apps/plot_script.h"
 #include "apps/report_writer.h"
 #include "continuum/model.h"
 #include "continuum/predict.h"
@@ -21,67 +22,13 @@ namespace {
 using compare::StripPoint;
 using compare::StudyResult;
 
-std::string fmt(double v, const char* f = "%.3g") {
-  if (!std::isfinite(v)) return "–";
-  char b[64];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
-}
-// numbers in data files: full precision, NaN as gnuplot's missing value
-std::string dat(double v) {
-  if (!std::isfinite(v)) return "NaN";
-  char b[32];
-  std::snprintf(b, sizeof b, "%.8g", v);
-  return b;
-}
-
-// One colour and one symbol pair (filled above yield, open below) per flow, in a fixed order; the
-// colours are distinguishable (Tableau 10), and never reused before ten flows.
-const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd",
-                          "#8c564b", "#e377c2", "#17becf", "#bcbd22", "#7f7f7f"};
-const int kFilled[] = {7, 5, 9, 11, 13, 15};
-std::string colour(int k) { return kColours[k % 10]; }
-int filled_pt(int k) { return kFilled[k % 6]; }
-int open_pt(int k) { return kFilled[k % 6] - 1; }
-
-// The script draws the figure twice: PNG, then PDF (vector) with the same commands.
-std::string script(const std::string& name, const std::string& body, int w = 900, int h = 650) {
-  std::ostringstream s;
-  s << "# " << name << ": redraw with `gnuplot " << name << ".gp` in this directory (PNG and PDF)\n"
-    << "do for [format in \"png pdf\"] {\n"
-    << "  if (format eq \"png\") { set terminal pngcairo size " << w << "," << h
-    << " noenhanced font 'Sans,11'; set output '" << name << ".png' }\n"
-    << "  if (format eq \"pdf\") { set terminal pdfcairo size " << w / 100.0 << "in," << h / 100.0
-    << "in noenhanced font 'Sans,9'; set output '" << name << ".pdf' }\n"
-    << "  reset\n"
-    << "  set format x '%g'; set format y '%g'\n"
-    << "  set key noautotitle\n"
-    << body << "  set output\n}\n";
-  return s.str();
-}
-
-struct Figure {
-  std::string name, title, caption;
-};
-
-class Figures {
- public:
-  Figures(std::string dir) : dir_(std::move(dir)) { ensure_directory(dir_); }
-  void data(const std::string& file, const std::string& text) { write_text_file(dir_ + "/" + file, "figure data", text); }
-  void add(const std::string& name, const std::string& title, const std::string& caption, const std::string& body,
-           int w = 1150, int h = 650) {
-    write_text_file(dir_ + "/" + name + ".gp", "figure script", script(name, body, w, h));
-    plotted_ = run_gnuplot(dir_, name) && plotted_;
-    list_.push_back({name, title, caption});
-  }
-  const std::vector<Figure>& list() const { return list_; }
-  bool plotted() const { return plotted_; }
-
- private:
-  std::string dir_;
-  std::vector<Figure> list_;
-  bool plotted_ = true;
-};
+using plot::colour;
+using plot::dat;
+using plot::Figures;
+using plot::filled_pt;
+using plot::fmt;
+using plot::open_pt;
+using plot::palette_mu;
 
 // Per-flow points split by side of the yield: block 2k = flow k above, 2k + 1 = below; one line
 // per point with the given columns.
@@ -126,12 +73,6 @@ std::string flow_clauses(const StudyResult& r, const std::string& file, const st
 
 const std::string kFilledOpen = "filled: above yield (mu > mu_s), open: below yield";
 
-std::string palette_mu(double mu_s, double mu_hi) {
-  // absolute values: cbrange and the palette's ends are the same numbers, so gnuplot does not rescale
-  return "  set cbrange [0:" + dat(mu_hi) + "]\n  set palette defined (0 '#404040', " + dat(mu_s) + " '#d9d9d9', " +
-         dat(mu_s + 1e-4) + " '#2ca02c', " + dat(mu_hi) + " '#1f3fb4')\n  set cblabel 'mu (grey: < mu_s = " + fmt(mu_s, "%.3f") + ")'\n";
-}
-
 void draw_figures(Figures& F, const StudyResult& r) {
   const double mu_s = r.law.mu_s;
   const continuum::LocalLaw law = continuum::local_law_of(r.law);
@@ -140,35 +81,10 @@ void draw_figures(Figures& F, const StudyResult& r) {
   mu_hi = std::ceil(mu_hi * 20) / 20;
 
   // ---- 1b: mu(I) of the PS runs with the fits
-  if (!r.ps_points.empty()) {
-    std::ostringstream d;
-    d << "# PS runs: I I_err mu mu_err\n";
-    double lo = 1e300, hi = 0;
-    for (const auto& p : r.ps_points) {
-      d << dat(p.inertial_number) << ' ' << dat(p.inertial_number_err) << ' ' << dat(p.mu) << ' ' << dat(p.mu_err) << '\n';
-      lo = std::min(lo, p.inertial_number), hi = std::max(hi, p.inertial_number);
-    }
-    F.data("fig1b_mu_I.dat", d.str());
-    std::ostringstream g;
-    g << "  set logscale x\n  set xrange [" << dat(lo / 2) << ":" << dat(hi * 2) << "]\n"
-      << "  set xlabel 'inertial number I'\n  set ylabel 'stress ratio mu'\n  set key top left\n  set samples 300\n";
-    if (r.have_law) {
-      g << "  lin(x) = " << dat(r.linear.mu_s) << " + " << dat(r.linear.b) << " * x\n";
-      if (r.jop.ok)
-        g << "  jop(x) = " << dat(r.jop.mu_s) << " + (" << dat(r.jop.mu_2) << " - " << dat(r.jop.mu_s) << ") / (1 + "
-          << dat(r.jop.I_0) << " / x)\n";
-    }
-    g << "  paper(x) = 0.26 + 1.1 * x\n  plot 'fig1b_mu_I.dat' using 1:3:2:4 with xyerrorbars pt 7 lc rgb '#1f77b4' title 'DEM, PS runs'";
-    if (r.have_law) {
-      g << ", lin(x) lw 2 lc rgb '#d62728' title 'mu_s + b I: mu_s = " << fmt(r.linear.mu_s, "%.4f") << ", b = "
-        << fmt(r.linear.b, "%.3f") << "'";
-      if (r.jop.ok)
-        g << ", jop(x) lw 2 lc rgb '#2ca02c' title 'Jop et al.: mu_s = " << fmt(r.jop.mu_s, "%.4f") << ", mu_2 = "
-          << fmt(r.jop.mu_2, "%.3f") << ", I_0 = " << fmt(r.jop.I_0, "%.3g") << "'";
-    }
-    g << ", paper(x) dt 2 lw 2 lc rgb 'gray40' title 'the study: 0.26 + 1.1 I'\n";
-    F.add("fig1b_mu_I", "Fig. 1b: the local law", "mu(I) of the plane-shear runs (error bars: block averages) with the two fits and the study's line.", g.str());
-  }
+  if (!r.ps_points.empty())
+    plot::local_law_figure(F, "fig1b_mu_I", "Fig. 1b: the local law",
+                           "mu(I) of the plane-shear runs (error bars: block averages) with the two fits and the study's line.",
+                           r.ps_points, r.have_law ? &r.linear : nullptr, r.have_law && r.jop.ok ? &r.jop : nullptr);
 
   // ---- 1d/1f: I(y) of every walled flow with the local law, sub-yield band shaded
   if (!r.flows.empty()) {

@@ -10,10 +10,27 @@ fail=0
 "$nlgran" run "$data/psg_tiny.toml" -o "$work/run.h5" --quiet --threads 1 || { echo "FAIL run"; exit 1; }
 "$nlgran" predict "$data/psg_tiny.toml" --from "$work/run.h5" -o "$work/pred.h5" --quiet || { echo "FAIL predict"; exit 1; }
 "$nlgran" compare "$work/run.h5" -o "$work/report" --statics --quiet || { echo "FAIL compare"; exit 1; }
-for f in report.json report.md plots/profiles_I.png plots/profiles_I.gp plots/model_ngf.dat plots/dem.dat \
-         plots/msd.png plots/collapse.png plots/error_vs_runtime.png; do
+for f in report.json report.md plots/profiles_I.gp plots/model_ngf.dat plots/dem.dat; do
   [[ -s "$work/report/$f" ]] || { echo "FAIL missing $f"; fail=1; }
 done
+# every figure as a PNG and a PDF (checked by their signatures), each named in report.md
+for fig in profiles_I profiles_D profiles_flow diffusivity_scaling msd series error_vs_runtime; do
+  head -c 4 "$work/report/plots/$fig.png" 2>/dev/null | grep -q PNG || { echo "FAIL plots/$fig.png is not a PNG"; fail=1; }
+  head -c 4 "$work/report/plots/$fig.pdf" 2>/dev/null | grep -q PDF || { echo "FAIL plots/$fig.pdf is not a PDF"; fail=1; }
+  grep -q "(plots/$fig.png)" "$work/report/report.md" || { echo "FAIL report.md does not show $fig"; fail=1; }
+done
+# predict --plots: the models' profiles, the convergence table and the transient drawn
+"$nlgran" predict "$data/psg_tiny.toml" --from "$work/run.h5" -o "$work/pred2.h5" --quiet --convergence \
+  --transient 10 --models ngf,ngf-dynamic --plots "$work/pplots" || { echo "FAIL predict --plots"; fail=1; }
+for fig in prediction_profiles convergence transient_ngf-dynamic; do
+  head -c 4 "$work/pplots/$fig.png" 2>/dev/null | grep -q PNG || { echo "FAIL predict --plots: $fig.png"; fail=1; }
+done
+# fit-local --plots: mu(I) of two plane-shear runs with the fit
+here=$(cd "$(dirname "$0")" && pwd)
+"$nlgran" run "$here/../scenes/quick/ps-H20-I0.05.toml" --set drive.inertial_number=0.2 --set run.duration=20 \
+  --set run.warmup=20 -o "$work/ps2.h5" --quiet --threads 1 || { echo "FAIL PS run"; fail=1; }
+"$nlgran" fit-local "$here/golden/ps-H20-I0.05.h5" "$work/ps2.h5" --plots "$work/fplots" -q || { echo "FAIL fit-local --plots"; fail=1; }
+head -c 4 "$work/fplots/mu_I.png" 2>/dev/null | grep -q PNG || { echo "FAIL fit-local --plots: mu_I.png"; fail=1; }
 /usr/bin/python3 - "$work/report/report.json" <<'PY' || fail=1
 import json, sys
 r = json.load(open(sys.argv[1]))
