@@ -124,6 +124,8 @@ add_executable(nlgran
   apps/cmd_demo.cpp
   apps/cmd_study.cpp
   apps/cmd_scene.cpp
+  apps/cmd_lammps.cpp
+  apps/lammps_bridge.cpp
   apps/plot_script.cpp
   apps/prediction_plots.cpp
   apps/study_report.cpp

@@ -55,5 +55,6 @@ void add_compare_command(CLI::App& app, Action& action);
 void add_demo_command(CLI::App& app, Action& action);
 void add_study_command(CLI::App& app, Action& action);
 void add_scene_command(CLI::App& app, Action& action);
+void add_lammps_commands(CLI::App& app, Action& action);
 
 }  // namespace nlgran::apps

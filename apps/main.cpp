@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   nlgran::apps::add_fit_local_command(app, action);
   nlgran::apps::add_study_command(app, action);
   nlgran::apps::add_scene_command(app, action);
+  nlgran::apps::add_lammps_commands(app, action);
   std::string names;
   bool known = false;
   for (const CLI::App* sub : app.get_subcommands({})) {

@@ -54,6 +54,7 @@ void write_run_file(const std::string& path, const Scene& scene, const RunData& 
       r.attribute("wall_seconds", s.wall_seconds);
       r.attribute("threads", std::int64_t(s.threads));
       r.attribute("particle_steps_per_second", s.particle_steps_per_second);
+      r.attribute("engine", s.engine);
       std::string warnings;
       for (const auto& w : data.warnings) warnings += (warnings.empty() ? "" : "\n") + w;
       r.attribute("warnings", warnings);
@@ -223,6 +224,7 @@ RunFile read_run_file(const std::string& path) {
     d.stats.threads = int(std::min(attribute("threads", 0), 1e6));
     d.stats.particle_steps_per_second = attribute("particle_steps_per_second", 0);
     if (r.has_attribute("measured_time")) d.stats.measured_time = attribute("measured_time", 0);
+    if (r.has_attribute("engine")) d.stats.engine = r.read_string_attribute("engine");
   }
   if (f.has("profiles")) {
     h5::Handle p = f.open_group("profiles");

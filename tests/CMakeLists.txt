@@ -124,3 +124,13 @@ add_test(NAME cli_scene_template COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_scene_t
 add_test(NAME threads_independent COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/threads_independent.sh $<TARGET_FILE:nlgran>
          ${PROJECT_SOURCE_DIR}/scenes ${CMAKE_CURRENT_SOURCE_DIR}/golden)
 set_tests_properties(threads_independent PROPERTIES TIMEOUT 300)
+
+# nlgran against LAMMPS through export-lammps / import-lammps (PS, I = 0.05; skipped without LAMMPS)
+# small case: the quick PS (402 grains, 200 t_i) against its golden nlgran run, within statistics
+add_test(NAME lammps_cross_check COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lammps_cross_check.sh $<TARGET_FILE:nlgran>
+         ${PROJECT_SOURCE_DIR}/scenes/quick/ps-H20-I0.05.toml ${CMAKE_CURRENT_SOURCE_DIR}/golden/ps-H20-I0.05.h5)
+set_tests_properties(lammps_cross_check PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+# validation: PS H = L = 40 at I = 0.05 (1600 grains, 500 t_i), mu within 3% and I within 5%
+add_test(NAME validation_lammps_ps COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lammps_cross_check.sh $<TARGET_FILE:nlgran>
+         ${PROJECT_SOURCE_DIR}/scenes/validation/ps-H40-I0.05.toml --strict)
+set_tests_properties(validation_lammps_ps PROPERTIES LABELS validation SKIP_RETURN_CODE 77 TIMEOUT 3600)
