@@ -20,7 +20,7 @@ mkdir "$tmp/empty"
 echo "ok   refused: $(cat "$tmp/err")"
 rm -rf "$tmp"
 command -v lmp >/dev/null && command -v mpirun >/dev/null || { echo "skipped: needs lmp and mpirun (apt-get install lammps openmpi-bin)"; exit 77; }
-root=(); [[ $(id -u) == 0 ]] && root=(--allow-run-as-root)
+root=(--oversubscribe); [[ $(id -u) == 0 ]] && root+=(--allow-run-as-root)  # oversubscribe: a 1-core machine runs -np 2 too
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 if [[ -z $reference ]]; then
