@@ -2,9 +2,12 @@
 # nlgran against LAMMPS on the same scene, through export-lammps / mpirun -np 2 lmp / import-lammps:
 # both engines start from nlgran's compacted packing and are measured by nlgran's code.
 #   lammps_cross_check.sh NLGRAN SCENE [REFERENCE.h5] [--strict]
-# REFERENCE: nlgran's run of SCENE (made here on 2 threads when not given). Default (the small case
-# of the default suite): bulk mu and I within 3 combined errors, D within 2, I(y) within an RMS of
-# log10 ratio 0.1. --strict (the validation case): bulk mu within 3% and I within 5% as well.
+# REFERENCE: nlgran's run of SCENE (made here on 2 threads when not given). Always: bulk I within 5%,
+# sigma_yy within 1%, phi within 0.5%, D within twice the combined error, I(y) within an RMS of log10
+# ratio 0.1. Bulk mu: within 3% with --strict (the validation case, PS H = L = 40: errors 0.3%),
+# within 5% in the small case of the default suite: one 402-grain run resolves no better (measured:
+# mu of nine runs of the quick PS, six nlgran and three LAMMPS from different packings, spans
+# 0.3194-0.3357, and its block error understates that scatter by about 1.3x).
 # Skipped (exit 77) without LAMMPS and mpirun.
 set -u
 nlgran=$1 scene=$2 reference=${3:-} strict=${4:-}
@@ -42,12 +45,12 @@ bad = []
 if b["run"].attrs["engine"] != "lammps" or a["run"].attrs["engine"] != "nlgran":
     bad.append("engine attributes")
 def bulk(f, q): return f["bulk/" + q][()], f["bulk/" + q + "_err"][()]
-for q, tol in (("mu", 0.03), ("inertial_number", 0.05)):
+for q, tol in (("mu", 0.03 if strict else 0.05), ("inertial_number", 0.05), ("sigma_yy", 0.01), ("phi", 0.005)):
     (x, ex), (y, ey) = bulk(a, q), bulk(b, q)
     rel, z = y / x - 1, abs(y - x) / np.hypot(ex, ey)
-    ok = z <= 3 and (not strict or abs(rel) <= tol)
+    ok = abs(rel) <= tol
     print(f"{'ok  ' if ok else 'FAIL'} bulk {q}: nlgran {x:.4f} +- {ex:.4f}, LAMMPS {y:.4f} +- {ey:.4f} "
-          f"({rel * 100:+.1f}%{', tolerance %.0f%%' % (tol * 100) if strict else ''}; {z:.2f} combined errors, tolerance 3)")
+          f"({rel * 100:+.1f}%, tolerance {tol * 100:.1f}%; {z:.2f} combined errors)")
     if not ok: bad.append(q)
 (x, ex), (y, ey) = bulk(a, "diffusivity"), bulk(b, "diffusivity")
 z = abs(y - x) / np.hypot(ex, ey)
@@ -58,7 +61,7 @@ ok = (I1 > 0) & (I2 > 0)
 rms = float(np.sqrt(np.mean(np.log10(I2[ok] / I1[ok]) ** 2)))
 print(f"{'ok  ' if rms <= 0.1 else 'FAIL'} I(y): RMS of log10(LAMMPS / nlgran) {rms:.3f} over {ok.sum()} strips (tolerance 0.1)")
 if rms > 0.1: bad.append("I(y)")
-for q in ("phi", "sigma_yy", "dv"):
+for q in ("dv",):
     (x, ex), (y, ey) = bulk(a, q), bulk(b, q)
     print(f"     bulk {q}: nlgran {x:.4f} +- {ex:.4f}, LAMMPS {y:.4f} +- {ey:.4f}")
 sys.exit(1 if bad else 0)
