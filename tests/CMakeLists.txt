@@ -93,7 +93,10 @@ set_tests_properties(validation_inclined_plane PROPERTIES LABELS validation TIME
 
 # nlgran study: the tiny set (runs, reuse, resume, refusal, every claim and figure; ~40 s)
 add_test(NAME study_tiny COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study_tiny.sh $<TARGET_FILE:nlgran>)
-set_tests_properties(study_tiny PROPERTIES TIMEOUT 600)
+# tests that keep both cores busy (two threads, two jobs, mpirun -np 2) run alone: under -j2 a
+# two-thread OpenMP run sharing its cores with another process waits in spinning barriers
+# (measured: the quick PS on 2 threads, 5.1 s alone, 17.3 s beside one busy core)
+set_tests_properties(study_tiny PROPERTIES TIMEOUT 600 PROCESSORS 2)
 # ... and scenes/study-quick (every geometry; ctest -L validation)
 add_test(NAME validation_study_quick
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/validation/study_quick.sh $<TARGET_FILE:nlgran> ${CMAKE_BINARY_DIR}/validation/study-quick)
@@ -123,14 +126,14 @@ add_test(NAME cli_scene_template COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_scene_t
 # The same scene on 1 and 2 threads: profiles within their errors
 add_test(NAME threads_independent COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/threads_independent.sh $<TARGET_FILE:nlgran>
          ${PROJECT_SOURCE_DIR}/scenes ${CMAKE_CURRENT_SOURCE_DIR}/golden)
-set_tests_properties(threads_independent PROPERTIES TIMEOUT 300)
+set_tests_properties(threads_independent PROPERTIES TIMEOUT 300 PROCESSORS 2)
 
 # nlgran against LAMMPS through export-lammps / import-lammps (PS, I = 0.05; skipped without LAMMPS)
 # small case: the quick PS (402 grains, 200 t_i) against its golden nlgran run, within statistics
 add_test(NAME lammps_cross_check COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lammps_cross_check.sh $<TARGET_FILE:nlgran>
          ${PROJECT_SOURCE_DIR}/scenes/quick/ps-H20-I0.05.toml ${CMAKE_CURRENT_SOURCE_DIR}/golden/ps-H20-I0.05.h5)
-set_tests_properties(lammps_cross_check PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+set_tests_properties(lammps_cross_check PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 PROCESSORS 2)
 # validation: PS H = L = 40 at I = 0.05 (1600 grains, 500 t_i), mu within 3% and I within 5%
 add_test(NAME validation_lammps_ps COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lammps_cross_check.sh $<TARGET_FILE:nlgran>
          ${PROJECT_SOURCE_DIR}/scenes/validation/ps-H40-I0.05.toml --strict)
-set_tests_properties(validation_lammps_ps PROPERTIES LABELS validation SKIP_RETURN_CODE 77 TIMEOUT 3600)
+set_tests_properties(validation_lammps_ps PROPERTIES LABELS validation SKIP_RETURN_CODE 77 TIMEOUT 3600 PROCESSORS 2)
