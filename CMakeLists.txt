@@ -73,7 +73,8 @@ add_library(nlgran_dem
   dem/rough_wall.cpp
   dem/cage_tracker.cpp
   dem/feasibility.cpp
-  dem/steadiness.cpp)
+  dem/steadiness.cpp
+  dem/configuration.cpp)
 target_include_directories(nlgran_dem PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(nlgran_dem PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen)
 
@@ -126,6 +127,7 @@ add_executable(nlgran
   apps/cmd_scene.cpp
   apps/cmd_lammps.cpp
   apps/lammps_bridge.cpp
+  apps/configuration_file.cpp
   apps/plot_script.cpp
   apps/prediction_plots.cpp
   apps/study_report.cpp

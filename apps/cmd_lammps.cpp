@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "apps/commands.h"
+#include "apps/configuration_file.h"
 #include "apps/lammps_bridge.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -19,6 +20,11 @@ struct ExportOptions {
 };
 struct ImportOptions {
   std::string dir, scene, output;
+  bool quiet = false;
+};
+struct ConfigOptions {
+  std::string run, format = "lammps-data", output;
+  long frame = -1;
   bool quiet = false;
 };
 }  // namespace
@@ -60,6 +66,31 @@ void add_lammps_commands(CLI::App& app, Action& action) {
       check_output_path(io->output, "run file", OutputKind::file, {scene_path});
       import_lammps(io->dir, scene, io->output);
       if (!io->quiet) std::printf("%s: LAMMPS run measured -> %s\n", scene.name.c_str(), io->output.c_str());
+      return 0;
+    };
+  });
+
+  auto co = std::make_shared<ConfigOptions>();
+  CLI::App* cf = app.add_subcommand("export-config", "Write a configuration of a run's trajectory for LAMMPS or OVITO");
+  cf->add_option("run", co->run, "Run file with trajectory frames (measure.trajectory_every > 0), or a LAMMPS data file")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cf->add_option("--format", co->format, "lammps-data (atom_style sphere; types 1 flowing, 2 bottom wall, 3 top wall) "
+                                         "or xyz (extended XYZ)")
+      ->check(CLI::IsMember({"lammps-data", "xyz"}));
+  cf->add_option("--frame", co->frame, "Trajectory frame: 0 the first, -1 the last (default)");
+  cf->add_option("-o,--output", co->output, "The file to write")->required();
+  cf->add_flag("-q,--quiet", co->quiet, "Print nothing on success");
+  cf->footer("A written data file is what run.initial = \"FILE\" starts a scene from.");
+  cf->callback([co, &action] {
+    action = [co] {
+      check_output_path(co->output, "configuration", OutputKind::file, {co->run});
+      const dem::Configuration c = read_configuration(co->run, co->frame);
+      const bool periodic = c.count(dem::Configuration::flowing) == c.size() && c.height > 0;
+      const std::string text = co->format == "xyz" ? extended_xyz(c, periodic)
+                                                   : lammps_data(c, periodic, "nlgran " NLGRAN_VERSION " configuration: " + c.source);
+      write_text_file(co->output, "configuration", text);
+      if (!co->quiet) std::printf("%s: %zu grains -> %s\n", c.source.c_str(), c.size(), co->output.c_str());
       return 0;
     };
   });

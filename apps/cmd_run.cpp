@@ -14,6 +14,7 @@
 
 #include "apps/checkpoint_file.h"
 #include "apps/commands.h"
+#include "apps/configuration_file.h"
 #include "apps/progress_line.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -101,6 +102,13 @@ int run_command(const RunOptions& o) {
         sim->load(*resume);
       } catch (const InputError& e) {
         throw InputError(checkpoint + ": " + e.what());
+      }
+    } else if (!scene.run.initial.empty()) {
+      const dem::Configuration initial = initial_configuration(scene);
+      try {
+        sim->start_from(initial);
+      } catch (const InputError& e) {
+        throw InputError(scene.source_path + ": run.initial: " + e.what());
       }
     }
     data = sim->run(show, hook);

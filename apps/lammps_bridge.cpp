@@ -5,7 +5,10 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
-#include <set>
+#include <cctype>
+#include <memory>
+#include <utility>
+#include <vector>
 #include <sstream>
 
 #include "core/atomic_file.h"
@@ -14,16 +17,14 @@
 #include "core/run_file.h"
 #include "core/units.h"
 #include "dem/contact_law.h"
-#include "dem/flow_measurement.h"
-#include "dem/run_phase.h"
 #include "dem/simulation.h"
-#include "dem/steadiness.h"
 
 namespace nlgran::apps {
 
+using dem::Configuration;
+
 namespace {
-constexpr int kBlocks = 10;  // as the driver (dem/driver.h)
-constexpr double kPressureDamping = 5.0;  // t_i: fix nph/sphere Pdamp
+constexpr double kPressureDamping = 5.0;  // t_i: fix nph/sphere Pdamp (PS)
 
 std::string num(double v) {
   char b[40];
@@ -31,49 +32,38 @@ std::string num(double v) {
   return b;
 }
 
-// What export and import share: the scene's time step, steps and measurement plan.
-struct CaseSchedule {
-  double dt = 0;
-  std::int64_t warm = 0, meas = 0;
-  int strips = 1;
-  dem::MeasurementPlan plan;
-};
-
-CaseSchedule schedule_of(const Scene& scene) {
-  CaseSchedule s;
-  s.dt = dem::time_step(scene);
-  s.warm = std::llround(scene.run.warmup / s.dt);
-  s.meas = std::max<std::int64_t>(1, std::llround(scene.run.duration / s.dt));
-  s.strips = std::max(1, int(std::lround(scene.box.height / scene.measure.bin_width)));
-  s.plan = dem::measurement_plan(scene, s.strips, s.meas, s.dt, kBlocks);
-  return s;
-}
-
-void require_plane_shear(const Scene& scene) {
-  if (scene.geometry != Geometry::plane_shear)
-    throw InputError(scene.source_path + ": geometry '" + geometry_key(scene.geometry) +
-                     "': the LAMMPS bridge takes plane_shear scenes so far (walled flows and the inclined plane "
-                     "are not exported yet)");
+void require_bridged(const Scene& scene) {
   if (scene.grains.contact != "linear")
     throw InputError(scene.source_path + ": grains.contact = \"" + scene.grains.contact +
                      "\": the LAMMPS bridge exports the linear law so far");
-  if (scene.measure.cage_events || scene.measure.trajectory_every > 0)
-    throw InputError(scene.source_path + ": measure.cage_events and measure.trajectory_every are not imported from LAMMPS yet");
+  if (scene.geometry == Geometry::inclined_plane && scene.drive.start_angle > 0)
+    throw InputError(scene.source_path + ": drive.start_angle: the LAMMPS bridge runs the inclined plane at one angle");
 }
 
-/// The measurement steps at which nlgran samples the profiles or the MSD (ascending, from 0).
-std::vector<std::int64_t> dump_steps(const CaseSchedule& s, std::size_t grains) {
-  dem::FlowMeasurement m(s.plan);
-  std::vector<double> y(grains, 0.0);
-  std::vector<int> strip(grains, 0);
-  std::vector<std::int64_t> steps;
-  for (std::int64_t k = 0; k <= s.meas; ++k) {
-    const bool sample = k >= 1 && m.is_sample(k);
-    const bool msd = m.msd_due(k);
-    if (msd) m.add_msd(k, y, strip);
-    if (sample || msd) steps.push_back(k);
+bool periodic_y(const Scene& scene) { return scene.geometry == Geometry::plane_shear; }
+
+/// The grains of a simulation as a configuration in grain-id order (flowing, bottom, top): walls
+/// are the immobile grains, the bottom wall (or the base) below the middle of the flow.
+Configuration configuration_of(const dem::Simulation& sim, const Scene& scene) {
+  const dem::Grains& g = sim.grains();
+  const std::size_t n = g.size();
+  Configuration c;
+  c.source = scene.source_path;
+  c.length = scene.box.length;
+  c.height = sim.extent();
+  c.resize(n);
+  double mid = 0;
+  for (std::size_t i = 0; i < n; ++i) mid += g.y[i];
+  mid /= double(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t p = g.id[i];
+    c.x[p] = g.x[i], c.y[p] = g.y[i], c.vx[p] = g.vx[i], c.vy[p] = g.vy[i], c.omega[p] = g.omega[i];
+    c.diameter[p] = 2 * g.radius[i];
+    c.kind[p] = g.inv_mass[i] > 0 ? Configuration::flowing
+                : (g.y[i] < mid || scene.geometry == Geometry::inclined_plane) ? Configuration::bottom_wall
+                                                                              : Configuration::top_wall;
   }
-  return steps;
+  return c;
 }
 }  // namespace
 
@@ -92,106 +82,272 @@ double tsuji_restitution_for_alpha(double alpha) {
   return 0.5 * (lo + hi);
 }
 
-LammpsExport export_lammps(const Scene& scene, const std::string& dir, int threads) {
-  require_plane_shear(scene);
-  const dem::LinearLaw law = std::get<dem::LinearLaw>(dem::contact_law(scene.grains));
-  const CaseSchedule s = schedule_of(scene);
-  std::unique_ptr<dem::Simulation> sim = dem::make_simulation(scene, threads);
-  sim->prepare();  // nlgran's packing and compaction: both engines start from this state
-  const dem::Grains& g = sim->grains();
-  const double L = scene.box.length, H = sim->extent();
-  const double rate = scene.drive.inertial_number;
-  const std::size_t n = g.size();
-
-  LammpsExport out;
-  out.grains = n;
-  out.dt = s.dt;
-  out.warmup_steps = s.warm;
-  out.measured_steps = s.meas;
-  out.lammps_restitution = tsuji_restitution_for_alpha(2 * law.damping_ratio);
-  const std::vector<std::int64_t> steps = dump_steps(s, n);
-  out.dump_steps = std::int64_t(steps.size());
-
-  ensure_directory(dir);
-  {  // the packing, in grain-id order (LAMMPS id = nlgran id + 1), with the affine start velocities
-    std::vector<std::size_t> order(n);
-    for (std::size_t i = 0; i < n; ++i) order[g.id[i]] = i;
-    std::ostringstream d;
-    d << "LAMMPS data file: nlgran " << NLGRAN_VERSION << " compacted packing of " << scene.name << "\n\n"
-      << n << " atoms\n1 atom types\n\n0 " << num(L) << " xlo xhi\n0 " << num(H) << " ylo yhi\n-0.5 0.5 zlo zhi\n"
-      << "0 0 0 xy xz yz\n\nAtoms # sphere\n\n";
-    for (std::size_t id = 0; id < n; ++id) {
-      const std::size_t i = order[id];
-      // density: LAMMPS makes the mass of a 3D sphere from it; in.lammps resets it (density/disc 1)
-      d << id + 1 << " 1 " << num(2 * g.radius[i]) << " 1 " << num(g.x[i]) << ' ' << num(g.y[i]) << " 0\n";
-    }
-    d << "\nVelocities\n\n";
-    for (std::size_t id = 0; id < n; ++id) {
-      const std::size_t i = order[id];
-      d << id + 1 << ' ' << num(g.vx[i] + rate * (g.y[i] - 0.5 * H)) << ' ' << num(g.vy[i]) << " 0 0 0 "
-        << num(g.omega[i]) << '\n';
-    }
-    write_text_file(dir + "/data.lammps", "LAMMPS data file", d.str());
+std::string lammps_data(const Configuration& c, bool periodic, const std::string& title) {
+  const std::size_t n = c.size();
+  double ylo = 0, yhi = c.height;
+  if (!periodic) {  // a shrink-wrapped y (boundary p m p): the bounds only have to hold the grains
+    ylo = yhi = c.y[0];
+    for (std::size_t i = 0; i < n; ++i) ylo = std::min(ylo, c.y[i] - c.diameter[i]), yhi = std::max(yhi, c.y[i] + c.diameter[i]);
   }
-  {
-    std::ostringstream t;
-    for (std::int64_t k : steps) t << k << '\n';
-    // LAMMPS deletes a file-style variable once it has read its last line: two steps past the end
-    // of the run keep it alive until then
-    t << s.meas + 1000000000LL << '\n' << s.meas + 2000000000LL << '\n';
-    write_text_file(dir + "/steps.txt", "dump steps", t.str());
+  int types = 1;
+  for (std::int8_t k : c.kind) types = std::max(types, int(k) + 1);
+  std::ostringstream d;
+  d << "LAMMPS data file: " << title << "\n\n"
+    << n << " atoms\n" << types << " atom types\n\n0 " << num(c.length) << " xlo xhi\n" << num(ylo) << ' ' << num(yhi)
+    << " ylo yhi\n-0.5 0.5 zlo zhi\n" << (periodic ? "0 0 0 xy xz yz\n" : "") << "\nAtoms # sphere\n\n";
+  // id type diameter density x y z: the density makes LAMMPS's 3D sphere mass; in.lammps resets
+  // it to discs of density 1 (set density/disc)
+  for (std::size_t p = 0; p < n; ++p)
+    d << p + 1 << ' ' << int(c.kind[p]) + 1 << ' ' << num(c.diameter[p]) << " 1 " << num(c.x[p]) << ' ' << num(c.y[p])
+      << " 0\n";
+  d << "\nVelocities\n\n";
+  for (std::size_t p = 0; p < n; ++p)
+    d << p + 1 << ' ' << num(c.vx[p]) << ' ' << num(c.vy[p]) << " 0 0 0 " << num(c.omega[p]) << '\n';
+  return d.str();
+}
+
+Configuration read_lammps_data(const std::string& path, std::vector<std::size_t>* place_of_id) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open");
+  long line_no = 0;
+  std::string l;
+  auto fail = [&](const std::string& what) -> void { throw InputError(path + ":" + std::to_string(line_no) + ": " + what); };
+  auto next_line = [&]() -> bool {
+    if (!std::getline(in, l)) return false;
+    ++line_no;
+    const auto hash = l.find('#');
+    if (hash != std::string::npos) l.erase(hash);
+    while (!l.empty() && std::isspace(static_cast<unsigned char>(l.back()))) l.pop_back();
+    return true;
+  };
+  next_line();  // the title
+  long long atoms = -1;
+  int types = 0;
+  double xlo = 0, xhi = 0, ylo = 0, yhi = 0;
+  bool have_x = false, have_y = false;
+  std::string section;
+  while (next_line()) {
+    if (l.find_first_not_of(" \t") == std::string::npos) continue;
+    double a = 0, b = 0, cc = 0;
+    long long v = 0;
+    char word[64] = {0}, word2[64] = {0};
+    if (std::sscanf(l.c_str(), "%lf %lf %63s %63s", &a, &b, word, word2) == 4 && std::string(word2) == "xhi")
+      xlo = a, xhi = b, have_x = true;
+    else if (std::sscanf(l.c_str(), "%lf %lf %63s %63s", &a, &b, word, word2) == 4 && std::string(word2) == "yhi")
+      ylo = a, yhi = b, have_y = true;
+    else if (std::sscanf(l.c_str(), "%lf %lf %63s %63s", &a, &b, word, word2) == 4 && std::string(word2) == "zhi")
+      continue;
+    else if (std::sscanf(l.c_str(), "%lf %lf %lf %63s", &a, &b, &cc, word) == 4 && std::string(word) == "xy") {
+      if (a != 0 || b != 0 || cc != 0) fail("a tilted box (xy xz yz not 0): give the configuration of an untilted cell");
+    } else if (std::sscanf(l.c_str(), "%lld %63s %63s", &v, word, word2) == 3 && std::string(word) == "atom" &&
+               std::string(word2) == "types")
+      types = int(v);
+    else if (std::sscanf(l.c_str(), "%lld %63s", &v, word) == 2 && std::string(word) == "atoms")
+      atoms = v;
+    else {
+      section = l.substr(l.find_first_not_of(" \t"));
+      break;
+    }
   }
-  write_text_file(dir + "/scene.toml", "scene", scene.source_text);
-  {
-    std::ostringstream in;
-    in << "# LAMMPS case of the nlgran scene '" << scene.name << "' (plane shear at I = " << num(rate)
-       << "), written by nlgran " << NLGRAN_VERSION << " (commit " << build_commit() << ")\n"
-       << "# Run: cd THIS_DIR && mpirun -np N lmp -in in.lammps   (override with -var warm STEPS -var meas STEPS)\n"
-       << "# Then: nlgran import-lammps THIS_DIR --scene THIS_DIR/scene.toml -o run.h5\n"
-       << "# Units: lj with d = rho = P_w = 1 (2D: mass per area, force per length, pressure force/length).\n"
-       << "# Contact law: nlgran's linear law. damping tsuji gives eta_n = alpha sqrt(m_eff k_n) for every pair, as\n"
-       << "# nlgran; its e' = " << num(out.lammps_restitution) << " is the e whose Tsuji alpha equals nlgran's 2 zeta = "
-       << num(2 * law.damping_ratio) << " (the clamped dashpot of e = " << num(scene.grains.restitution)
-       << "). nlgran weights the dashpot on a contact's first step (a difference of order dt).\n"
-       << "# Pressure: nph/sphere on y at P = 1 (nlgran: an affine servo of the cell height).\n"
-       << "variable warm index " << s.warm << "\nvariable meas index " << s.meas << "\n"
-       << "units lj\ndimension 2\natom_style sphere\nboundary p p p\ncomm_modify vel yes\nnewton off\n"
-       << "read_data data.lammps\nset group all density/disc 1.0\n"
-       << "pair_style granular\n"
-       << "pair_coeff * * hooke " << num(law.normal_stiffness) << ' ' << num(out.lammps_restitution)
-       << " tangential linear_history " << num(law.tangential_stiffness) << " 0.0 " << num(law.friction)
-       << " damping tsuji limit_damping\n"
-       << "neighbor 0.2 bin\nneigh_modify delay 0 every 1 check yes\n"
-       << "atom_modify sort 1000 1.0\n"
-       << "timestep " << num(s.dt) << "\n"
-       << "fix e2d all enforce2d\n"
-       << "compute tdef all temp/deform\n"
+  if (atoms <= 0) fail("no atom count (\"N atoms\") in the header");
+  if (types < 1 || types > 3) fail("atom types must be 1 (flowing), 2 (bottom wall or base), 3 (top wall)");
+  if (!have_x || !have_y || !(xhi > xlo) || !(yhi > ylo)) fail("no box (xlo xhi, ylo yhi) in the header");
+  const std::size_t n = std::size_t(atoms);
+  Configuration raw;
+  raw.source = path;
+  raw.length = xhi - xlo;
+  raw.height = yhi - ylo;
+  raw.resize(n);
+  std::vector<char> seen_atom(n, 0), seen_velocity(n, 0);
+  while (!section.empty()) {
+    const std::string name = section.substr(0, section.find_first_of(" \t"));
+    if (name != "Atoms" && name != "Velocities") fail("section '" + name + "': only Atoms (sphere) and Velocities are read");
+    if (name == "Atoms" && section.find("sphere") == std::string::npos && section != "Atoms")
+      fail("the Atoms section is not atom_style sphere (id type diameter density x y z)");
+    section.clear();
+    std::size_t rows = 0;
+    while (next_line()) {
+      if (l.find_first_not_of(" \t") == std::string::npos) {
+        if (rows > 0) break;
+        continue;
+      }
+      long long id = 0;
+      if (name == "Atoms") {
+        int type = 0;
+        double diameter = 0, density = 0, x = 0, y = 0, z = 0;
+        if (std::sscanf(l.c_str(), "%lld %d %lf %lf %lf %lf %lf", &id, &type, &diameter, &density, &x, &y, &z) != 7)
+          fail("expected id type diameter density x y z");
+        if (id < 1 || id > atoms) fail("atom id " + std::to_string(id) + " outside 1.." + std::to_string(atoms));
+        if (type < 1 || type > types) fail("atom type " + std::to_string(type) + " outside 1.." + std::to_string(types));
+        if (seen_atom[id - 1]++) fail("atom id " + std::to_string(id) + " twice");
+        const std::size_t p = std::size_t(id - 1);
+        raw.kind[p] = std::int8_t(type - 1), raw.diameter[p] = diameter, raw.x[p] = x - xlo, raw.y[p] = y;
+        if (raw.x[p] >= raw.length) raw.x[p] -= raw.length;
+      } else {
+        double vx = 0, vy = 0, vz = 0, wx = 0, wy = 0, wz = 0;
+        if (std::sscanf(l.c_str(), "%lld %lf %lf %lf %lf %lf %lf", &id, &vx, &vy, &vz, &wx, &wy, &wz) != 7)
+          fail("expected id vx vy vz wx wy wz");
+        if (id < 1 || id > atoms) fail("atom id " + std::to_string(id) + " outside 1.." + std::to_string(atoms));
+        if (seen_velocity[id - 1]++) fail("velocity of atom id " + std::to_string(id) + " twice");
+        const std::size_t p = std::size_t(id - 1);
+        raw.vx[p] = vx, raw.vy[p] = vy, raw.omega[p] = wz;
+      }
+      ++rows;
+    }
+    while (next_line())
+      if (l.find_first_not_of(" \t") != std::string::npos) {
+        section = l.substr(l.find_first_not_of(" \t"));
+        break;
+      }
+  }
+  for (std::size_t p = 0; p < n; ++p)
+    if (!seen_atom[p]) throw InputError(path + ": atom id " + std::to_string(p + 1) + " is missing from the Atoms section");
+  // the configuration's order: flowing, bottom wall, top wall (stable within each kind)
+  std::vector<std::size_t> order(n);
+  for (std::size_t p = 0; p < n; ++p) order[p] = p;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return raw.kind[a] < raw.kind[b]; });
+  Configuration c;
+  c.source = path;
+  c.length = raw.length;
+  c.height = raw.height;
+  c.resize(n);
+  if (place_of_id) place_of_id->assign(n, 0);
+  for (std::size_t q = 0; q < n; ++q) {
+    const std::size_t p = order[q];
+    c.x[q] = raw.x[p], c.y[q] = raw.y[p] - (types == 1 ? ylo : 0.0), c.vx[q] = raw.vx[p], c.vy[q] = raw.vy[p];
+    c.omega[q] = raw.omega[p], c.diameter[q] = raw.diameter[p], c.kind[q] = raw.kind[p];
+    if (place_of_id) (*place_of_id)[p] = q;
+  }
+  return c;
+}
+
+namespace {
+std::string lammps_input(const Scene& scene, const dem::LinearLaw& law, double restitution, double dt,
+                         std::int64_t warm, std::int64_t meas, const Configuration& c) {
+  const double L = scene.box.length;
+  const Geometry geo = scene.geometry;
+  std::ostringstream in;
+  in << "# LAMMPS case of the nlgran scene '" << scene.name << "' (" << geometry_key(geo) << "), written by nlgran "
+     << NLGRAN_VERSION << " (commit " << build_commit() << ")\n"
+     << "# Run: cd THIS_DIR && mpirun -np N lmp -in in.lammps   (override with -var warm STEPS -var meas STEPS)\n"
+     << "# Then: nlgran import-lammps THIS_DIR -o run.h5\n"
+     << "# Units: lj with d = rho = 1 and the scene's stress unit (2D: mass per area, force per length).\n"
+     << "# Types: 1 flowing grains, 2 bottom wall (or base), 3 top wall.\n"
+     << "# Contact law: nlgran's linear law. damping tsuji gives eta_n = alpha sqrt(m_eff k_n) for every pair, as\n"
+     << "# nlgran; its e' = " << num(restitution) << " is the e whose Tsuji alpha equals nlgran's 2 zeta = "
+     << num(2 * law.damping_ratio) << " (the clamped dashpot of e = " << num(scene.grains.restitution)
+     << "). nlgran weights the dashpot on a contact's first step (a difference of order dt).\n";
+  if (geo == Geometry::plane_shear)
+    in << "# Pressure: nph/sphere on y at P = 1 (nlgran: an affine servo of the cell height).\n";
+  if (geo == Geometry::plane_shear_gravity || geo == Geometry::poiseuille)
+    in << "# Walls: rigid rows of grains. A pressure-controlled wall is a fix rigid body moving in y only under\n"
+       << "# its contacts and P_w L (fix addforce), as nlgran's M y'' = F_y -+ P_w L; its contacts use the body's\n"
+       << "# mass in m_eff (nlgran: the flowing grain's, a wall of infinite mass). A fixed wall is fix freeze\n"
+       << "# (m_eff the flowing grain's, as nlgran).\n";
+  in << "variable warm index " << warm << "\nvariable meas index " << meas << "\n"
+     << "units lj\ndimension 2\natom_style sphere\nboundary p " << (periodic_y(scene) ? "p" : "m") << " p\n"
+     << "comm_modify vel yes\nnewton off\n"
+     << "read_data data.lammps\nset group all density/disc 1.0\n"
+     << "pair_style granular\n"
+     << "pair_coeff * * hooke " << num(law.normal_stiffness) << ' ' << num(restitution) << " tangential linear_history "
+     << num(law.tangential_stiffness) << " 0.0 " << num(law.friction) << " damping tsuji limit_damping\n"
+     << "neighbor 0.2 bin\nneigh_modify delay 0 every 1 check yes";
+  const std::size_t bottom = c.count(Configuration::bottom_wall), top = c.count(Configuration::top_wall);
+  if (bottom) in << " exclude type 2 2";
+  if (top) in << " exclude type 3 3";
+  in << "\natom_modify sort 1000 1.0\ntimestep " << num(dt) << "\n";
+  if (geo == Geometry::plane_shear) {
+    const double rate = scene.drive.inertial_number;
+    in << "compute tdef all temp/deform\n"
        << "fix shear all deform 1 xy erate " << num(rate) << " remap v flip yes\n"
        << "fix press all nph/sphere y 1.0 1.0 " << num(kPressureDamping) << " dilate all disc\n"
        << "fix_modify press temp tdef\n"
-       << "thermo 10000\nthermo_style custom step time ly press\n"
-       << "run ${warm}\n"
-       << "reset_timestep 0\n"
-       << "# the measurement: dumps at the steps nlgran samples (steps.txt)\n"
-       << "variable fa file steps.txt\nvariable sa equal next(fa)\n"
-       << "variable fc file steps.txt\nvariable sc equal next(fc)\n"
-       << "compute contact all pair/local fx fy p1 p2 p10 p11 cutoff radius\n"
-       << "compute pair all property/local patom1 patom2 cutoff radius\n"
-       << "dump atoms all custom 1 atoms.dump id x y vx vy omegaz iy\n"
-       << "dump_modify atoms every v_sa sort id format float %.10g\n"
-       << "dump contacts all local 1 contacts.dump c_pair[1] c_pair[2] c_contact[1] c_contact[2] c_contact[3] "
-          "c_contact[4] c_contact[5] c_contact[6]\n"
-       << "dump_modify contacts every v_sc format float %.10g\n"
-       << "run ${meas}\n";
-    write_text_file(dir + "/in.lammps", "LAMMPS input", in.str());
+       << "fix e2d all enforce2d\n"
+       << "thermo 10000\nthermo_style custom step time ly press\n";
+  } else {
+    in << "group flow type 1\ngroup bottom type 2\n" << (top ? "group top type 3\n" : "")
+       << "fix move flow nve/sphere\n";
+    if (geo == Geometry::plane_shear_gravity || geo == Geometry::inclined_plane)
+      in << "fix base bottom freeze\n";
+    if (geo == Geometry::plane_shear_gravity)
+      in << "fix lid top rigid single force * off on off torque * off off off\n";
+    if (geo == Geometry::poiseuille)
+      in << "group walls union bottom top\n"
+         << "fix lids walls rigid group 2 bottom top force * off on off torque * off off off\n"
+         << "variable push equal " << num(L) << "/count(bottom)\nfix push bottom addforce 0.0 v_push 0.0\n";
+    if (top) in << "variable load equal " << num(-L) << "/count(top)\nfix load top addforce 0.0 v_load 0.0\n";
+    if (geo == Geometry::plane_shear_gravity)
+      in << "fix gravity flow gravity " << num(scene.drive.gravity) << " vector 0 -1 0\n";
+    if (geo == Geometry::poiseuille) in << "fix gravity flow gravity " << num(scene.drive.gravity) << " vector 1 0 0\n";
+    if (geo == Geometry::inclined_plane) {
+      const double a = scene.drive.angle * units::pi / 180;
+      in << "fix gravity flow gravity 1.0 vector " << num(std::sin(a)) << ' ' << num(-std::cos(a)) << " 0\n";
+    }
+    in << "fix e2d all enforce2d\n";
+    if (top)
+      in << "variable ytop equal xcm(top,y)\nthermo 10000\nthermo_style custom step time v_ytop ke\n";
+    else
+      in << "thermo 10000\nthermo_style custom step time ke\n";
   }
+  in << "run ${warm}\n"
+     << "reset_timestep 0\n"
+     << "# the measurement: dumps at the steps nlgran samples (steps.txt)\n"
+     << "variable fa file steps.txt\nvariable sa equal next(fa)\n"
+     << "variable fc file steps.txt\nvariable sc equal next(fc)\n"
+     << "compute contact all pair/local fx fy p1 p2 p10 p11 cutoff radius\n"
+     << "compute pair all property/local patom1 patom2 cutoff radius\n"
+     << "dump atoms all custom 1 atoms.dump id x y vx vy omegaz iy\n"
+     << "dump_modify atoms every v_sa first yes sort id format float %.10g\n"
+     << "dump contacts all local 1 contacts.dump c_pair[1] c_pair[2] c_contact[1] c_contact[2] c_contact[3] "
+        "c_contact[4] c_contact[5] c_contact[6]\n"
+     << "dump_modify contacts every v_sc first yes format float %.10g\n"
+     << "run ${meas}\n";
+  return in.str();
+}
+}  // namespace
+
+LammpsExport export_lammps(const Scene& scene, const std::string& dir, int threads) {
+  require_bridged(scene);
+  const dem::LinearLaw law = std::get<dem::LinearLaw>(dem::contact_law(scene.grains));
+  std::unique_ptr<dem::Simulation> sim = dem::make_simulation(scene, threads);
+  // nlgran's packing and compaction, and the start of the drive (the affine profile, the wall's
+  // velocity): both engines start the warm-up from this state
+  sim->drive_steps(0);
+  const Configuration c = configuration_of(*sim, scene);
+  const double dt = sim->counters().dt;
+  const std::vector<std::int64_t> steps = sim->frame_steps();
+
+  LammpsExport out;
+  out.grains = c.size();
+  out.dt = dt;
+  out.warmup_steps = std::llround(scene.run.warmup / dt);
+  out.measured_steps = std::max<std::int64_t>(1, std::llround(scene.run.duration / dt));
+  out.lammps_restitution = tsuji_restitution_for_alpha(2 * law.damping_ratio);
+  out.dump_steps = std::int64_t(steps.size());
+
+  ensure_directory(dir);
+  write_text_file(dir + "/data.lammps", "LAMMPS data file",
+                  lammps_data(c, periodic_y(scene),
+                              "nlgran " + std::string(NLGRAN_VERSION) + " compacted packing of " + scene.name));
+  {
+    std::ostringstream t;
+    for (std::int64_t k : steps)  // step 0 is written by "first yes": the file lists the later ones
+      if (k > 0) t << k << '\n';
+    // LAMMPS deletes a file-style variable once it has read its last line: two steps past the end
+    // of the run keep it alive until then
+    t << out.measured_steps + 1000000000LL << '\n' << out.measured_steps + 2000000000LL << '\n';
+    write_text_file(dir + "/steps.txt", "dump steps", t.str());
+  }
+  write_text_file(dir + "/scene.toml", "scene", scene.source_text);
+  write_text_file(dir + "/in.lammps", "LAMMPS input",
+                  lammps_input(scene, law, out.lammps_restitution, dt, out.warmup_steps, out.measured_steps, c));
   {
     std::ostringstream j;
     j << "#!/bin/bash\n# Slurm template for this case: edit the resources, then sbatch job.slurm here.\n"
       << "#SBATCH --job-name=" << scene.name << "\n#SBATCH --ntasks=4\n#SBATCH --time=02:00:00\n"
       << "#SBATCH --output=lammps-%j.out\nset -euo pipefail\ncd \"$SLURM_SUBMIT_DIR\"\n"
       << "srun lmp -in in.lammps -log log.lammps\n"
-      << "# then, where nlgran is installed: nlgran import-lammps . --scene scene.toml -o run.h5\n";
+      << "# then, where nlgran is installed: nlgran import-lammps . -o run.h5\n";
     write_text_file(dir + "/job.slurm", "Slurm template", j.str());
   }
   return out;
@@ -248,33 +404,7 @@ class DumpReader {
   long line_ = 0;
 };
 
-/// Radii from the case's data file (LAMMPS id order).
-std::vector<double> radii_of(const std::string& path, std::size_t& grains) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open");
-  std::string l;
-  grains = 0;
-  while (std::getline(in, l) && l.rfind("Atoms", 0) != 0)
-    if (l.find(" atoms") != std::string::npos) grains = std::size_t(std::atoll(l.c_str()));
-  if (grains == 0) throw InputError(path + ": no atom count before the Atoms section");
-  std::vector<double> radius(grains, -1.0);
-  std::getline(in, l);
-  for (std::size_t k = 0; k < grains && std::getline(in, l);) {
-    if (l.empty()) continue;
-    long long id = 0;
-    int type = 0;
-    double diameter = 0;
-    if (std::sscanf(l.c_str(), "%lld %d %lf", &id, &type, &diameter) != 3 || id < 1 || std::size_t(id) > grains ||
-        !(diameter > 0))
-      throw InputError(path + ": a bad line in the Atoms section: " + l);
-    radius[std::size_t(id - 1)] = diameter / 2, ++k;
-  }
-  for (double r : radius)
-    if (r < 0) throw InputError(path + ": the Atoms section misses grains");
-  return radius;
-}
-
-/// Wall time and process count of the LAMMPS run (the last "Loop time" line of log.lammps).
+/// Wall time and process count of the LAMMPS run (the "Loop time" lines of log.lammps).
 void loop_time(const std::string& path, double& seconds, int& procs) {
   std::ifstream in(path);
   std::string l;
@@ -288,117 +418,83 @@ void loop_time(const std::string& path, double& seconds, int& procs) {
 }  // namespace
 
 void import_lammps(const std::string& dir, const Scene& scene, const std::string& output) {
-  require_plane_shear(scene);
-  const CaseSchedule s = schedule_of(scene);
-  std::size_t n = 0;
-  const std::vector<double> radius = radii_of(dir + "/data.lammps", n);
-  const std::vector<std::int64_t> steps = dump_steps(s, n);
-
-  dem::Grains g;
-  g.resize(n);
-  for (std::size_t i = 0; i < n; ++i) g.set_diameter(i, 2 * radius[i]);
-  const double L = scene.box.length;
-  dem::FlowMeasurement m(s.plan);
-  const bool breathing = scene.measure.msd_frame == "breathing";
-  const std::int64_t series_every = std::max<std::int64_t>(m.sample_every(), s.meas / 4000);
-  std::map<std::string, std::vector<double>> series;
-  std::vector<double> y_by_id(n);
-  std::vector<int> strip_by_id(n);
-  std::vector<dem::ContactRecord> contacts;
-  double msd_reference = 0, extent_sum = 0;
-  std::int64_t samples = 0;
+  require_bridged(scene);
+  std::vector<std::size_t> place_of_id;
+  const Configuration c = read_lammps_data(dir + "/data.lammps", &place_of_id);
+  const std::size_t n = c.size();
+  std::unique_ptr<dem::Simulation> sim = dem::make_simulation(scene, 1);
+  sim->start_from(c);
+  const bool periodic = periodic_y(scene);
 
   DumpReader atoms(dir + "/atoms.dump"), pairs(dir + "/contacts.dump");
   std::vector<double> rows, crows;
+  std::vector<std::pair<std::uint64_t, std::size_t>> keys;  // pair (min, max) place, row: duplicates out
   double box[3][3], cbox[3][3];
-  std::size_t frame = 0;
-  std::int64_t step = 0, cstep = 0;
-  while (atoms.next(step, box, rows, 7)) {
-    if (frame >= steps.size() || step != steps[frame])
-      atoms.fail("frame at step " + std::to_string(step) + " where the case expects " +
-                 (frame < steps.size() ? "step " + std::to_string(steps[frame]) : "no more frames") +
-                 " (exported from another scene, or dumped by another in.lammps?)");
+  auto next = [&](dem::Frame& f) -> bool {
+    std::int64_t step = 0, cstep = 0;
+    if (!atoms.next(step, box, rows, 7)) return false;
     if (rows.size() != 7 * n) atoms.fail("a frame with " + std::to_string(rows.size() / 7) + " atoms for " + std::to_string(n));
-    if (!pairs.next(cstep, cbox, crows, 8) || cstep != step)
-      pairs.fail("no contact frame for step " + std::to_string(step));
+    if (!pairs.next(cstep, cbox, crows, 8) || cstep != step) pairs.fail("no contact frame for step " + std::to_string(step));
+    f.step = step;
     const double ylo = box[1][0], Ly = box[1][1] - box[1][0];
-    if (!(Ly > 0)) atoms.fail("a box of zero height");
+    if (periodic && !(Ly > 0)) atoms.fail("a box of zero height");
+    f.box_height = periodic ? Ly : 0.0;
+    // a triclinic dump gives xlo_bound = xlo + min(0, xy) (xz = 0 in 2D) and the tilt xy third
+    const double xlo = box[0][0] - std::min(0.0, box[0][2]);
+    for (auto* v : {&f.x, &f.y, &f.vx, &f.vy, &f.omega}) v->resize(n);
+    f.image_y.assign(n, 0);
     for (std::size_t r = 0; r < n; ++r) {
       const double* a = &rows[7 * r];
       const long long id = std::llround(a[0]);
       if (id < 1 || std::size_t(id) > n) atoms.fail("atom id " + std::to_string(id) + " out of range");
-      const std::size_t i = std::size_t(id - 1);
-      g.x[i] = a[1], g.y[i] = a[2] - ylo, g.vx[i] = a[3], g.vy[i] = a[4], g.omega[i] = a[5];
-      g.image_y[i] = std::int32_t(std::llround(a[6]));
-      if (g.y[i] < 0) g.y[i] += Ly, g.image_y[i] -= 1;  // LAMMPS may dump an atom a hair outside
-      if (g.y[i] >= Ly) g.y[i] -= Ly, g.image_y[i] += 1;
+      const std::size_t p = place_of_id[std::size_t(id - 1)];
+      f.x[p] = a[1], f.y[p] = a[2], f.vx[p] = a[3], f.vy[p] = a[4], f.omega[p] = a[5];
+      if (periodic) {
+        f.y[p] -= ylo;
+        f.image_y[p] = std::int32_t(std::llround(a[6]));
+        if (f.y[p] < 0) f.y[p] += Ly, f.image_y[p] -= 1;  // LAMMPS may dump an atom a hair outside
+        if (f.y[p] >= Ly) f.y[p] -= Ly, f.image_y[p] += 1;
+      }
+      const double L = scene.box.length;
+      f.x[p] -= xlo;
+      if (f.x[p] < 0) f.x[p] += L;
+      if (f.x[p] >= L) f.x[p] -= L;
     }
-    // contacts: pairs once (a pair with a ghost atom appears on both processes without newton)
-    contacts.clear();
-    std::set<std::pair<std::uint32_t, std::uint32_t>> seen;
-    double sxy = 0, syy = 0;
-    for (std::size_t r = 0; r < crows.size() / 8; ++r) {
-      const double* c = &crows[8 * r];
-      const long long a = std::llround(c[0]), b = std::llround(c[1]);
+    // contacts: each touching pair once (a pair with a ghost atom appears on both processes
+    // without newton)
+    f.contacts.clear();
+    keys.clear();
+    const std::size_t count = crows.size() / 8;
+    for (std::size_t r = 0; r < count; ++r) {
+      const double* q = &crows[8 * r];
+      const long long a = std::llround(q[0]), b = std::llround(q[1]);
       if (a < 1 || b < 1 || std::size_t(a) > n || std::size_t(b) > n) pairs.fail("a pair with an atom id out of range");
-      const double fx = c[2] + c[4], fy = c[3] + c[5];
-      if (fx == 0 && fy == 0) continue;  // within the cutoff but not touching
-      const std::uint32_t ia = std::uint32_t(a - 1), ib = std::uint32_t(b - 1);
-      if (!seen.insert({std::min(ia, ib), std::max(ia, ib)}).second) continue;
-      contacts.push_back({std::uint32_t(a - 1), std::uint32_t(b - 1), fx, fy, c[6], c[7]});
-      sxy += fx * c[7], syy += fy * c[7];
+      if (q[2] + q[4] == 0 && q[3] + q[5] == 0) continue;  // within the cutoff but not touching
+      const std::uint64_t pa = place_of_id[std::size_t(a - 1)], pb = place_of_id[std::size_t(b - 1)];
+      keys.push_back({std::min(pa, pb) * n + std::max(pa, pb), r});
     }
-    const std::int64_t k = step;
-    if (k >= 1 && m.is_sample(k)) {
-      m.add_sample(k, dem::StripGrid{0.0, Ly / s.strips, s.strips, true}, g, contacts, n, 0.0);
-      extent_sum += Ly, ++samples;
-      if (k % series_every == 0) {
-        double kin_yy = 0, kinetic = 0;
-        for (std::size_t i = 0; i < n; ++i) {
-          kin_yy += g.mass[i] * g.vy[i] * g.vy[i];
-          kinetic += 0.5 * g.mass[i] * (g.vx[i] * g.vx[i] + g.vy[i] * g.vy[i]) +
-                     0.5 * g.omega[i] * g.omega[i] / g.inv_inertia[i];
-        }
-        const double area = L * Ly, sigma_yy = (syy + kin_yy) / area;
-        series["t"].push_back(double(s.warm + k) * s.dt);
-        series["height"].push_back(Ly);
-        series["sigma_yy"].push_back(sigma_yy);
-        series["mu_contact"].push_back(sigma_yy > 0 ? std::fabs(sxy / area) / sigma_yy : 0.0);
-        series["kinetic_energy"].push_back(kinetic);
-        series["contacts_per_grain"].push_back(2.0 * double(contacts.size()) / double(n));
-      }
+    std::sort(keys.begin(), keys.end());
+    for (std::size_t k = 0; k < keys.size(); ++k) {
+      if (k > 0 && keys[k].first == keys[k - 1].first) continue;
+      const double* q = &crows[8 * keys[k].second];
+      f.contacts.push_back({std::uint32_t(place_of_id[std::size_t(std::llround(q[0])) - 1]),
+                            std::uint32_t(place_of_id[std::size_t(std::llround(q[1])) - 1]), q[2] + q[4], q[3] + q[5],
+                            q[6], q[7]});
     }
-    if (m.msd_due(k)) {
-      if (k == 0) msd_reference = Ly;
-      const double scale = breathing && msd_reference > 0 ? msd_reference / Ly : 1.0;
-      const dem::StripGrid grid{0.0, Ly / s.strips, s.strips, true};
-      for (std::size_t i = 0; i < n; ++i) {
-        y_by_id[i] = (g.y[i] + double(g.image_y[i]) * Ly) * scale;
-        strip_by_id[i] = grid.index(g.y[i]);
-      }
-      m.add_msd(k, y_by_id, strip_by_id);
-    }
-    ++frame;
-  }
-  if (frame != steps.size())
-    throw InputError(dir + "/atoms.dump: " + std::to_string(frame) + " frames for the " + std::to_string(steps.size()) +
-                     " the case dumps (did LAMMPS finish?)");
-
-  RunData data;
-  data.series = series;
-  const double mean_height = samples ? extent_sum / double(samples) : scene.box.height;
-  std::vector<std::string> warnings;
-  m.finish(data, dem::StripGrid{0.0, mean_height / s.strips, s.strips, true}, scene.drive.inertial_number * mean_height,
-           true, {}, warnings);
-  data.steadiness = dem::series_trends(data.series, {"height", "sigma_yy", "mu_contact", "kinetic_energy"});
-  data.steady = dem::steady(data.steadiness);
-  dem::add_steadiness_warnings(data.steadiness, warnings);
+    return true;
+  };
   double seconds = 0;
   int procs = 0;
   loop_time(dir + "/log.lammps", seconds, procs);
-  data.stats = dem::run_stats(s.warm + s.meas, n, 0, s.dt, s.meas, seconds, procs);
+  RunData data;
+  try {
+    data = sim->replay(next, seconds, procs);
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    if (what.rfind(dir, 0) == 0) throw;
+    throw InputError(dir + "/atoms.dump: " + what);
+  }
   data.stats.engine = "lammps";
-  data.warnings = warnings;
   write_run_file(output, scene, data);
 }
 

@@ -87,8 +87,14 @@ const Table& msd_table() {
 const Table& other_table() {
   static const Table t = {
       {"trajectory/t", {"t_i", "time of each frame"}},
-      {"trajectory/x", {"d", "x of each flowing grain [frame x grain id], wrapped into [0, L)"}},
-      {"trajectory/y", {"d", "y of each flowing grain [frame x grain id], from the profile origin"}},
+      {"trajectory/x", {"d", "x of every grain [frame x grain id], wrapped into [0, L)"}},
+      {"trajectory/y", {"d", "y of every grain [frame x grain id], from the profile origin"}},
+      {"trajectory/vx", {"d/t_i", "x velocity of every grain [frame x grain id]"}},
+      {"trajectory/vy", {"d/t_i", "y velocity of every grain [frame x grain id]"}},
+      {"trajectory/omega", {"1/t_i", "spin of every grain [frame x grain id], counter-clockwise"}},
+      {"trajectory/diameter", {"d", "diameter of every grain [grain id]"}},
+      {"trajectory/kind", {"1", "0 flowing grain, 1 bottom-wall (or base) grain, 2 top-wall grain [grain id]"}},
+      {"trajectory/height", {"d", "cell height of each frame (plane shear: periodic in y over [0, height))"}},
       {"events/t", {"t_i", "time of each cage escape"}},
       {"events/grain", {"1", "id of the grain that escaped"}},
       {"events/y", {"d", "y of the escape"}},

@@ -68,10 +68,15 @@ struct RunData {
   std::map<std::string, SeriesTrend> steadiness;  ///< trends of the series that set the flow
   bool steady = true;                             ///< every one within its errors
   std::vector<std::string> warnings;
-  /// Optional (measure.trajectory_every > 0): frames of every flowing grain, by grain id:
-  /// t [frame], x and y [frame * grains + id] (x wrapped into [0, L); y from the profile origin).
-  std::vector<double> trajectory_t, trajectory_x, trajectory_y;
+  /// Optional (measure.trajectory_every > 0): complete configurations, every grain (flowing,
+  /// then wall grains) by grain id: t and height (PS: the cell height; else 0) [frame]; x, y, vx,
+  /// vy, omega [frame * grains + id] (x wrapped into [0, L); y from the profile origin); diameter
+  /// and kind (0 flowing, 1 bottom wall or base, 2 top wall) [id]; length L.
+  std::vector<double> trajectory_t, trajectory_x, trajectory_y, trajectory_vx, trajectory_vy, trajectory_omega;
+  std::vector<double> trajectory_height, trajectory_diameter;
+  std::vector<std::int8_t> trajectory_kind;
   std::int64_t trajectory_grains = 0;
+  double trajectory_length = 0;
   /// Optional (measure.cage_events): cage escapes, t, grain id, y.
   std::vector<double> event_t, event_y;
   std::vector<std::int64_t> event_grain;

@@ -134,10 +134,21 @@ void write_run_file(const std::string& path, const Scene& scene, const RunData& 
     if (!data.trajectory_t.empty()) {
       h5::Handle t = f.group("trajectory");
       t.write("t", data.trajectory_t);
-      t.write("x", data.trajectory_x, data.trajectory_t.size());
-      t.write("y", data.trajectory_y, data.trajectory_t.size());
+      const std::size_t frames = data.trajectory_t.size();
+      t.write("x", data.trajectory_x, frames);
+      t.write("y", data.trajectory_y, frames);
+      t.write("vx", data.trajectory_vx, frames);
+      t.write("vy", data.trajectory_vy, frames);
+      t.write("omega", data.trajectory_omega, frames);
+      t.write("diameter", data.trajectory_diameter);
+      t.write("kind", data.trajectory_kind);
+      const bool periodic = !data.trajectory_height.empty() && data.trajectory_height.front() > 0;
+      if (periodic) t.write("height", data.trajectory_height);
+      t.attribute("length", data.trajectory_length);
       describe_group(t, "trajectory", run_quantity);
-      attach_to_scale(t, "t", "t", {"x", "y"}, 0);
+      std::vector<std::string> along_t = {"x", "y", "vx", "vy", "omega"};
+      if (periodic) along_t.push_back("height");
+      attach_to_scale(t, "t", "t", along_t, 0);
     }
     if (!data.event_t.empty()) {
       h5::Handle e = f.group("events");

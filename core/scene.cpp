@@ -77,6 +77,7 @@ struct KeySpec {
   std::function<void(Scene&, const toml::node&)> assign;
   std::vector<std::string> choices = {};  ///< for text keys with a fixed set of values
   std::function<std::string(const Scene&)> show = nullptr;  ///< the key's value in a scene, as TOML
+  bool may_be_empty = false;  ///< a text key whose "" means none
 
   std::string full() const { return table.empty() ? key : table + "." + key; }
   std::string range() const {
@@ -204,6 +205,10 @@ const std::vector<KeySpec>& schema() {
     k.push_back(real("run", "checkpoint_every", 0, true, 1e9, false, ALL, R::never,
                      "wall-clock seconds",
                      [](Scene& s) -> double& { return s.run.checkpoint_every; }));
+    k.push_back(text("run", "initial", ALL,
+                     "configuration to start from (nlgran run file or LAMMPS data file; replaces packing and compaction)",
+                     [](Scene& s) -> std::string& { return s.run.initial; }, {}));
+    k.back().may_be_empty = true;  // "" = pack and compact
     // [measure]
     k.push_back(real("measure", "bin_width", 0.05, false, 1e4, false, ALL, R::never, "strip width in d",
                      [](Scene& s) -> double& { return s.measure.bin_width; }));
@@ -316,7 +321,7 @@ class Validator {
           for (const auto& c : s.choices) list += (list.empty() ? "" : " | ") + c;
           fail(line, "key " + name + " = \"" + v + "\" is not one of " + list);
         }
-        if (v.empty()) fail(line, "key " + name + " must not be empty");
+        if (v.empty() && !s.may_be_empty) fail(line, "key " + name + " must not be empty");
         return;
       }
       case Kind::integer: {

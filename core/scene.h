@@ -42,6 +42,9 @@ struct RunParams {
   double duration = 0.0;            ///< t_i measured
   double dt_fraction = 0.02;        ///< time step as a fraction of the binary collision time
   double checkpoint_every = 600.0;  ///< wall-clock seconds between checkpoints
+  /// A configuration to start from instead of the packing and compaction ("" = none): an nlgran
+  /// run file (its last trajectory frame) or a LAMMPS data file; relative to the scene file.
+  std::string initial;
 };
 
 struct MeasureParams {

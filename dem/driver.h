@@ -15,7 +15,12 @@
 //   void initialised(EngineType&);              after the first force pass
 //   static constexpr int kMinCompactionWindows; static constexpr const char* kCompactionStress;
 //   double control_stress(const EngineType&) const;   the normal stress held at P_w
-//   void start_drive(EngineType&);
+//   void start_drive(EngineType&, bool start_profile);  start_profile: impose the affine
+//       velocity profile of the drive (not on a configuration given to start_from)
+//   void adopt(EngineType&, const Configuration&);  grains, walls and box from a configuration
+//       (instead of build); throws InputError naming the configuration when it does not fit
+//   void observed(EngineType&, double box_height);  after a state set from outside (replay):
+//       what the geometry derives from the grains and forces (wall lines and loads; PS height)
 //   double before_step(EngineType&);            per-step control; returns the affine y scale
 //   void after_step(EngineType&);
 //   void check_guards(const EngineType&, const GuardContext&) const;  throws SimulationError
@@ -38,11 +43,13 @@
 #include <optional>
 #include <random>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "core/error.h"
 #include "core/scene.h"
+#include "dem/configuration.h"
 #include "dem/flow_measurement.h"
 #include "dem/contact_law.h"
 #include "dem/run_phase.h"
@@ -149,40 +156,17 @@ class Driver final : public Simulation {
 
     // measurement
     const std::size_t n = geometry_.measured(engine_);
-    if (!measurement_) {
-      strips_ = geometry_.strips(engine_);
-      start_measurement(measurement_, scene_, plan(meas_steps), n);
-    }
-    FlowMeasurement& measurement = *measurement_;
-    if (meas_done_ == 0) msd_reference_ = geometry_.extent(engine_);
-    const bool breathing = scene_.measure.msd_frame == "breathing";
-    std::vector<double> y_by_id(n);
-    std::vector<int> strip_by_id(n);
-    auto msd_events = [&](std::int64_t k) {
-      if (!measurement.msd_due(k)) return;
-      const double scale = breathing ? msd_reference_ / geometry_.extent(engine_) : 1.0;
-      geometry_.msd_frame(engine_, scale, strips_, y_by_id, strip_by_id);
-      measurement.add_msd(k, y_by_id, strip_by_id);
-    };
-    const std::int64_t series_every = std::max<std::int64_t>(measurement.sample_every(), meas_steps / 4000);
-    if (meas_done_ == 0) msd_events(0);
+    begin_measurement(meas_steps, n);
+    const std::int64_t series_every = series_interval(meas_steps);
+    if (meas_done_ == 0) msd_event(0);
     for (std::int64_t k = meas_done_ + 1; k <= meas_steps; ++k) {
-      const bool sample = measurement.is_sample(k);
+      const bool sample = measurement_->is_sample(k);
       if (sample)
         step<true>();
       else
         step<false>();
-      if (sample) {
-        measurement.add_sample(k, geometry_.sample_grid(engine_, strips_), engine_.grains, engine_.records, n,
-                               geometry_.sample_origin(engine_));
-        extent_sum_ += geometry_.extent(engine_);
-        ++samples_;
-        if (k % series_every == 0) {
-          series_["t"].push_back(double(steps_done_) * engine_.dt);
-          geometry_.add_series(engine_, series_);
-        }
-      }
-      msd_events(k);
+      if (sample) record_sample(k, series_every);
+      msd_event(k);
       meas_done_ = k;
       if ((k & 255) == 0) {
         report("measurement", double(steps_done_) / total_steps, false);
@@ -192,22 +176,85 @@ class Driver final : public Simulation {
 
     // results; the driver's state stays as it was, so that a checkpoint written after run() (a
     // failed final write) resumes to this same run file
-    RunData data;
-    data.series = series_;
-    const double mean_extent = samples_ ? extent_sum_ / double(samples_) : geometry_.extent(engine_);
-    const MeasurementEnd end = geometry_.measurement_end(mean_extent, strips_);
-    std::vector<std::string> warnings = warnings_;
-    measurement.finish(data, end.grid, end.velocity_jump, end.bulk, end.max_displacement, warnings);
-    data.steadiness = series_trends(data.series, std::vector<std::string>(std::begin(G::kSteadiness),
-                                                                          std::end(G::kSteadiness)));
-    data.steady = steady(data.steadiness);
-    add_steadiness_warnings(data.steadiness, warnings);
     elapsed_before_ += reporter.elapsed();
-    data.stats = run_stats(steps_done_, n, engine_.grains.size() - n, engine_.dt, meas_steps, elapsed_before_,
-                           engine_.threads());
-    data.warnings = warnings;
+    RunData data = results(meas_steps, n, elapsed_before_, engine_.threads());
     report("done", 1.0, true);
     return data;
+  }
+
+  void start_from(const Configuration& c) override {
+    if (prepared_) throw std::logic_error("start_from after the packing");
+    const double L = scene_.box.length;
+    if (!(std::fabs(c.length - L) <= 1e-9 * L)) {
+      std::ostringstream o;
+      o << c.source << ": its box length is " << c.length << " d, the scene's box.length " << L
+        << " d (set box.length to the configuration's)";
+      throw InputError(o.str());
+    }
+    geometry_.adopt(engine_, c);
+    try {
+      engine_.initialise();
+    } catch (const std::invalid_argument& e) {
+      throw InputError(c.source + ": " + e.what());
+    }
+    geometry_.initialised(engine_);
+    prepared_ = true;
+    given_configuration_ = true;
+  }
+
+  RunData replay(const FrameSource& next, double wall_seconds, int processes) override {
+    if (!prepared_) throw std::logic_error("replay before start_from");
+    start_drive();
+    const std::int64_t warm_steps = std::llround(scene_.run.warmup / engine_.dt);
+    const std::int64_t meas_steps = measured_steps();
+    const std::vector<std::int64_t> steps = frame_steps();
+    const std::size_t n = geometry_.measured(engine_), total = engine_.grains.size();
+    std::vector<std::uint32_t> index_of(total);  // configuration place -> grain index
+    for (std::size_t i = 0; i < total; ++i) index_of[engine_.grains.id[i]] = std::uint32_t(i);
+    std::int64_t series_every = 1;
+    Frame f;
+    std::size_t frame = 0;
+    while (next(f)) {
+      if (frame >= steps.size() || f.step != steps[frame]) {
+        std::ostringstream o;
+        o << "a frame at step " << f.step << " where the measurement needs "
+          << (frame < steps.size() ? "step " + std::to_string(steps[frame]) : std::string("no more frames"));
+        throw InputError(o.str());
+      }
+      set_frame(f, index_of);
+      steps_done_ = warm_steps + f.step;
+      if (frame == 0) {
+        if (f.step != 0) throw InputError("the first frame is not at the start of the measurement");
+        begin_measurement(meas_steps, n);
+        series_every = series_interval(meas_steps);
+      } else if (measurement_->is_sample(f.step)) {
+        record_sample(f.step, series_every);
+      }
+      msd_event(f.step);
+      meas_done_ = f.step;
+      ++frame;
+    }
+    if (frame != steps.size()) {
+      std::ostringstream o;
+      o << frame << " frames for the " << steps.size() << " the measurement needs (did the run finish?)";
+      throw InputError(o.str());
+    }
+    warm_done_ = warm_steps;
+    return results(meas_steps, n, wall_seconds, processes);
+  }
+
+  std::vector<std::int64_t> frame_steps() const override {
+    const std::int64_t meas_steps = measured_steps();
+    FlowMeasurement m(measurement_plan(scene_, 1, meas_steps, engine_.dt, kBlocks));  // steps only
+    const std::vector<double> y(1, 0.0);
+    const std::vector<int> strip(1, 0);
+    std::vector<std::int64_t> steps;
+    for (std::int64_t k = 0; k <= meas_steps; ++k) {
+      const bool sample = k >= 1 && m.is_sample(k), msd = m.msd_due(k);
+      if (msd) m.add_msd(k, y, strip);
+      if (k == 0 || sample || msd) steps.push_back(k);  // 0: the state the measurement starts from
+    }
+    return steps;
   }
 
   void save(StateWriter& w) const override { const_cast<Driver*>(this)->state(w); }
@@ -253,8 +300,87 @@ class Driver final : public Simulation {
   }
   void start_drive() {
     if (driving_) return;
-    geometry_.start_drive(engine_);
+    geometry_.start_drive(engine_, !given_configuration_);
     driving_ = true;
+  }
+  std::int64_t series_interval(std::int64_t meas_steps) const {
+    return std::max<std::int64_t>(measurement_ ? measurement_->sample_every() : 1, meas_steps / 4000);
+  }
+  /// The strips, the measurement and the MSD frame's reference extent, at the measurement start.
+  void begin_measurement(std::int64_t meas_steps, std::size_t n) {
+    if (!measurement_) {
+      strips_ = geometry_.strips(engine_);
+      start_measurement(measurement_, scene_, plan(meas_steps), n, engine_.grains.size());
+    }
+    if (meas_done_ == 0) msd_reference_ = geometry_.extent(engine_);
+    y_by_id_.assign(n, 0.0);
+    strip_by_id_.assign(n, 0);
+  }
+  void msd_event(std::int64_t k) {
+    if (!measurement_->msd_due(k)) return;
+    const double scale = scene_.measure.msd_frame == "breathing" ? msd_reference_ / geometry_.extent(engine_) : 1.0;
+    geometry_.msd_frame(engine_, scale, strips_, y_by_id_, strip_by_id_);
+    measurement_->add_msd(k, y_by_id_, strip_by_id_);
+  }
+  /// A profile sample of the state after step k (its contacts recorded), and the series.
+  void record_sample(std::int64_t k, std::int64_t series_every) {
+    measurement_->add_sample(k, geometry_.sample_grid(engine_, strips_), engine_.grains, engine_.records,
+                             geometry_.measured(engine_), geometry_.sample_origin(engine_));
+    extent_sum_ += geometry_.extent(engine_);
+    ++samples_;
+    if (k % series_every == 0) {
+      series_["t"].push_back(double(steps_done_) * engine_.dt);
+      geometry_.add_series(engine_, series_);
+    }
+  }
+  RunData results(std::int64_t meas_steps, std::size_t n, double wall_seconds, int threads) const {
+    RunData data;
+    data.series = series_;
+    const double mean_extent = samples_ ? extent_sum_ / double(samples_) : geometry_.extent(engine_);
+    const MeasurementEnd end = geometry_.measurement_end(mean_extent, strips_);
+    std::vector<std::string> warnings = warnings_;
+    measurement_->finish(data, end.grid, end.velocity_jump, end.bulk, end.max_displacement, warnings);
+    data.steadiness = series_trends(data.series, std::vector<std::string>(std::begin(G::kSteadiness),
+                                                                          std::end(G::kSteadiness)));
+    data.steady = steady(data.steadiness);
+    add_steadiness_warnings(data.steadiness, warnings);
+    data.stats = run_stats(steps_done_, n, engine_.grains.size() - n, engine_.dt, meas_steps, wall_seconds, threads);
+    data.warnings = warnings;
+    return data;
+  }
+  /// The state of a frame: grains, contacts (forces on the grains, stress sums) and what the
+  /// geometry derives from them (wall lines and forces; the PS cell height).
+  void set_frame(const Frame& f, const std::vector<std::uint32_t>& index_of) {
+    Grains& g = engine_.grains;
+    const std::size_t total = g.size();
+    for (const auto* v : {&f.x, &f.y, &f.vx, &f.vy, &f.omega})
+      if (v->size() != total) {
+        std::ostringstream o;
+        o << "a frame of " << v->size() << " grains for the configuration's " << total;
+        throw InputError(o.str());
+      }
+    if (!f.image_y.empty() && f.image_y.size() != total) throw InputError("a frame's image counts do not match its grains");
+    for (std::size_t p = 0; p < total; ++p) {
+      const std::size_t i = index_of[p];
+      g.x[i] = f.x[p], g.y[i] = f.y[p], g.vx[i] = f.vx[p], g.vy[i] = f.vy[p], g.omega[i] = f.omega[p];
+      g.image_y[i] = f.image_y.empty() ? 0 : f.image_y[p];
+      g.fx[i] = g.fy[i] = g.torque[i] = 0;
+    }
+    engine_.records.clear();
+    double sxx = 0, sxy = 0, syy = 0;
+    for (const ContactRecord& c : f.contacts) {
+      if (c.i >= total || c.j >= total) throw InputError("a frame's contact names a grain out of range");
+      const std::uint32_t i = index_of[c.i], j = index_of[c.j];
+      engine_.records.push_back({i, j, c.fx, c.fy, c.lx, c.ly});
+      g.fx[i] += c.fx, g.fy[i] += c.fy, g.fx[j] -= c.fx, g.fy[j] -= c.fy;
+      sxx += c.fx * c.lx, sxy += c.fx * c.ly, syy += c.fy * c.ly;
+    }
+    engine_.contacts = engine_.records.size();
+    engine_.contact_stress_xx = sxx, engine_.contact_stress_xy = sxy, engine_.contact_stress_yy = syy;
+    double kin = 0;
+    for (std::size_t i = 0; i < engine_.mobile(); ++i) kin += g.mass[i] * g.vy[i] * g.vy[i];
+    engine_.kinetic_yy = kin;
+    geometry_.observed(engine_, f.box_height);
   }
 
   template <bool kRecord>
@@ -299,6 +425,9 @@ class Driver final : public Simulation {
   int strips_ = 0;
   double msd_reference_ = 0;  ///< MSD frame: the extent at the start of the measurement
   std::optional<FlowMeasurement> measurement_;
+  std::vector<double> y_by_id_;   ///< MSD frame buffers (not state)
+  std::vector<int> strip_by_id_;
+  bool given_configuration_ = false;  ///< started from a configuration: no affine start profile
   Series series_;
   double extent_sum_ = 0;  ///< of the extent over the samples (its mean gives the profiles' grid)
   std::int64_t samples_ = 0;

@@ -32,7 +32,7 @@ double estimated_run_bytes(const Scene& s) {
   double frames = 0;
   if (s.measure.trajectory_every > 0)
     frames = std::floor(s.run.duration / s.measure.trajectory_every) + 1;
-  return n * kEngineBytesPerGrain + msd + 16.0 * n * frames;
+  return n * kEngineBytesPerGrain + msd + 40.0 * n * frames;  // frames: x, y, vx, vy, omega
 }
 
 void check_feasible(const Scene& s) {

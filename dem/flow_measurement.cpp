@@ -1,5 +1,7 @@
 #include "dem/flow_measurement.h"
 
+#include <stdexcept>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -36,15 +38,38 @@ void FlowMeasurement::add_sample(std::int64_t k, const StripGrid& grid, const Gr
   const double t = double(k) * plan_.dt;
   profiles_.add_sample(block, t, grid, grains, contacts, counted);
   if (cage_events_) cages_.sample(t, grid, grains, counted, y_origin);
-  if (trajectory_every_ > 0 && (k / sample_every_) % trajectory_every_ == 0) {
-    trajectory_t_.push_back(t);
-    const std::size_t base = trajectory_x_.size();
-    trajectory_x_.resize(base + std::size_t(trajectory_grains_));
-    trajectory_y_.resize(base + std::size_t(trajectory_grains_));
-    for (std::size_t i = 0; i < counted; ++i) {
-      trajectory_x_[base + grains.id[i]] = grains.x[i];
-      trajectory_y_[base + grains.id[i]] = grains.y[i] - y_origin;
+  if (trajectory_every_ > 0 && (k / sample_every_) % trajectory_every_ == 0) record_frame(t, grid, grains, counted, y_origin);
+}
+
+void FlowMeasurement::record_frame(double t, const StripGrid& grid, const Grains& grains, std::size_t counted,
+                                   double y_origin) {
+  const std::size_t n = grains.size();
+  if (std::int64_t(n) != trajectory_grains_) throw std::logic_error("trajectory frame of another grain count");
+  if (trajectory_diameter_.empty()) {  // the grains' sizes and kinds, once (they do not change)
+    trajectory_diameter_.resize(n);
+    trajectory_kind_.assign(n, 0);
+    double lo = 0, hi = 0;
+    bool walls = false;
+    for (std::size_t i = counted; i < n; ++i)
+      lo = walls ? std::min(lo, grains.y[i]) : grains.y[i], hi = walls ? std::max(hi, grains.y[i]) : grains.y[i],
+      walls = true;
+    for (std::size_t i = 0; i < n; ++i) {
+      trajectory_diameter_[grains.id[i]] = 2 * grains.radius[i];
+      // wall grains: the bottom wall (or base) at or below the middle of the walls, the top above
+      if (i >= counted) trajectory_kind_[grains.id[i]] = grains.y[i] <= 0.5 * (lo + hi) ? 1 : 2;
     }
+  }
+  trajectory_t_.push_back(t);
+  trajectory_height_.push_back(grid.periodic ? grid.width * grid.count : 0.0);
+  const std::size_t base = trajectory_x_.size();
+  for (auto* v : {&trajectory_x_, &trajectory_y_, &trajectory_vx_, &trajectory_vy_, &trajectory_omega_}) v->resize(base + n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t id = base + grains.id[i];
+    trajectory_x_[id] = grains.x[i];
+    trajectory_y_[id] = grains.y[i] - y_origin;
+    trajectory_vx_[id] = grains.vx[i];
+    trajectory_vy_[id] = grains.vy[i];
+    trajectory_omega_[id] = grains.omega[i];
   }
 }
 
@@ -119,7 +144,14 @@ void FlowMeasurement::finish(RunData& data, const StripGrid& mean_grid, std::opt
   data.trajectory_t = trajectory_t_;
   data.trajectory_x = trajectory_x_;
   data.trajectory_y = trajectory_y_;
+  data.trajectory_vx = trajectory_vx_;
+  data.trajectory_vy = trajectory_vy_;
+  data.trajectory_omega = trajectory_omega_;
+  data.trajectory_height = trajectory_height_;
+  data.trajectory_diameter = trajectory_diameter_;
+  data.trajectory_kind = trajectory_kind_;
   data.trajectory_grains = trajectory_grains_;
+  data.trajectory_length = plan_.length;
   data.profiles.columns["caged"] = caged;
   data.profiles.columns["alpha_min"] = alpha_min;
   data.profiles.columns["diffusivity_t_min"] = t_min;

@@ -44,7 +44,8 @@ class FlowMeasurement {
                   const std::vector<ContactRecord>& contacts, std::size_t counted, double y_origin = 0);
 
   /// Optional outputs: cage-escape events (rate per strip in the profiles) and trajectory frames
-  /// every `every` t_i (rounded to whole sample intervals).
+  /// every `every` t_i (rounded to whole sample intervals) of all `grains` (flowing and wall
+  /// grains: complete configurations).
   void enable_cage_events(std::size_t grains, double cage_radius);
   void enable_trajectory(double every, std::size_t grains);
 
@@ -70,9 +71,13 @@ class FlowMeasurement {
     msd_.check_state(plan_.strips, grains);
     if (cage_events_) cages_.check_state(plan_.strips, grains);
     if (trajectory_every_ > 0) {
-      require_state(trajectory_grains_ == std::int64_t(grains), "trajectory frames do not match the grains");
-      require_state(trajectory_x_.size() == trajectory_t_.size() * grains &&
-                        trajectory_y_.size() == trajectory_x_.size(),
+      require_state(trajectory_grains_ >= std::int64_t(grains), "trajectory frames do not match the grains");
+      const std::size_t cells = trajectory_t_.size() * std::size_t(trajectory_grains_);
+      for (const auto* v : {&trajectory_x_, &trajectory_y_, &trajectory_vx_, &trajectory_vy_, &trajectory_omega_})
+        require_state(v->size() == cells, "trajectory frames do not match their times");
+      require_state(trajectory_height_.size() == trajectory_t_.size() &&
+                        (trajectory_diameter_.empty() || trajectory_diameter_.size() == std::size_t(trajectory_grains_)) &&
+                        trajectory_kind_.size() == trajectory_diameter_.size(),
                     "trajectory frames do not match their times");
     }
   }
@@ -86,9 +91,13 @@ class FlowMeasurement {
     a.io(cage_events_);
     cages_.state(a);
     a.io(trajectory_every_), a.io(trajectory_grains_), a.io(trajectory_t_), a.io(trajectory_x_), a.io(trajectory_y_);
+    a.io(trajectory_vx_), a.io(trajectory_vy_), a.io(trajectory_omega_), a.io(trajectory_height_);
+    a.io(trajectory_diameter_), a.io(trajectory_kind_);
   }
 
  private:
+  void record_frame(double t, const StripGrid& grid, const Grains& grains, std::size_t counted, double y_origin);
+
   MeasurementPlan plan_;
   std::int64_t sample_every_ = 1;
   StripProfiles profiles_;
@@ -98,7 +107,9 @@ class FlowMeasurement {
   CageTracker cages_;
   std::int64_t trajectory_every_ = 0;  ///< in samples; 0 = off
   std::int64_t trajectory_grains_ = 0;
-  std::vector<double> trajectory_t_, trajectory_x_, trajectory_y_;
+  std::vector<double> trajectory_t_, trajectory_x_, trajectory_y_, trajectory_vx_, trajectory_vy_, trajectory_omega_;
+  std::vector<double> trajectory_height_, trajectory_diameter_;
+  std::vector<std::int8_t> trajectory_kind_;
 };
 
 }  // namespace nlgran::dem

@@ -68,12 +68,13 @@ inline MeasurementPlan measurement_plan(const Scene& scene, int strips, std::int
   return plan;
 }
 
-/// The measurement of a scene with its optional outputs switched on as the scene asks.
+/// The measurement of a scene with its optional outputs switched on as the scene asks: `grains`
+/// measured (flowing) grains of `all_grains` (trajectory frames hold all).
 inline void start_measurement(std::optional<FlowMeasurement>& m, const Scene& scene, const MeasurementPlan& plan,
-                              std::size_t grains) {
+                              std::size_t grains, std::size_t all_grains) {
   m.emplace(plan);
   if (scene.measure.cage_events) m->enable_cage_events(grains, scene.measure.cage_radius);
-  if (scene.measure.trajectory_every > 0) m->enable_trajectory(scene.measure.trajectory_every, grains);
+  if (scene.measure.trajectory_every > 0) m->enable_trajectory(scene.measure.trajectory_every, all_grains);
 }
 
 /// Offer a checkpoint of `driver` (which has save(StateWriter&) and a member `elapsed_before`

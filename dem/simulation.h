@@ -10,6 +10,8 @@
 #include "core/scene.h"
 #include "core/state_archive.h"
 #include "dem/checkpoint_hook.h"
+#include "dem/configuration.h"
+#include "dem/force_loop.h"
 #include "dem/grains.h"
 #include "dem/run_progress.h"
 
@@ -24,6 +26,18 @@ struct EngineCounters {
   double dt = 0;
 };
 
+/// One state of the flow computed outside nlgran's engine (a LAMMPS dump frame), for replay():
+/// every grain by its place in the configuration given to start_from, and the touching pairs.
+struct Frame {
+  std::int64_t step = 0;   ///< measurement step (0: the start of the measurement)
+  double box_height = 0;   ///< PS: the cell height; other geometries: unused
+  std::vector<double> x, y, vx, vy, omega;
+  std::vector<std::int32_t> image_y;     ///< PS: periodic images crossed in y (else 0)
+  std::vector<ContactRecord> contacts;   ///< i, j: configuration places; force on i; branch x_i - x_j
+};
+/// Fills the next frame; false when there is none.
+using FrameSource = std::function<bool(Frame&)>;
+
 class Simulation {
  public:
   virtual ~Simulation() = default;
@@ -31,6 +45,18 @@ class Simulation {
   /// Packing and compaction (nothing when done). `stop`: asked between sweeps of the packing and
   /// every 256 steps of the compaction; when true, throws RunStopped (no checkpoint exists yet).
   virtual void prepare(const std::function<bool()>& stop = {}) = 0;
+  /// Instead of prepare(): start from a given configuration (run.initial, the LAMMPS bridge),
+  /// its box length the scene's. Velocities stay as given (the drive's affine start profile is
+  /// not added). Throws InputError naming c.source when it does not fit the geometry.
+  virtual void start_from(const Configuration& c) = 0;
+  /// The measurement of run() on frames computed elsewhere, after start_from (nothing is
+  /// stepped): frames at exactly the steps frame_steps() lists, in order. The run file's stats
+  /// report `wall_seconds` and `processes` of the engine that made the frames. Throws InputError
+  /// on a frame at another step, of another size, or missing.
+  virtual RunData replay(const FrameSource& next, double wall_seconds, int processes) = 0;
+  /// The measurement steps (0 .. duration / dt) at which the measurement samples the profiles or
+  /// the MSD, and 0 (the start): where replay needs frames.
+  virtual std::vector<std::int64_t> frame_steps() const = 0;
   /// The whole run: prepare (if not done), warm-up, measurement. Offers checkpoints to `hook`
   /// after the compaction (throws RunStopped when the hook asks to stop). The driver's state is
   /// left as it was at the end of the measurement, so save() after run() resumes to the same data.

@@ -1,7 +1,9 @@
 #include "dem/walled_channel.h"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
+#include <string>
 
 #include "core/error.h"
 #include "dem/packing.h"
@@ -61,6 +63,40 @@ void WalledChannel::build(EngineType& e, std::mt19937_64& rng, const std::functi
   e.body_force = compaction_force_;
 }
 
+void WalledChannel::adopt(EngineType& e, const Configuration& c) {
+  const std::size_t nf = c.count(Configuration::flowing), nb = c.count(Configuration::bottom_wall),
+                    nt = c.count(Configuration::top_wall);
+  if (nf == 0 || nb == 0 || nt == 0)
+    throw InputError(c.source + ": a walled flow needs flowing grains, bottom-wall grains and top-wall grains (" +
+                     std::to_string(nf) + ", " + std::to_string(nb) + ", " + std::to_string(nt) + " here)");
+  set_grains(c, e.grains);
+  Grains& g = e.grains;
+  flowing_ = nf;
+  bottom_ = Wall{nf, nb, c.y[nf]};
+  top_ = Wall{nf + nb, nt, c.y[nf + nb]};
+  wall_radius_max_ = 0;
+  for (Wall* w : {&bottom_, &top_}) {
+    w->vx = c.vx[w->first], w->vy = c.vy[w->first];
+    for (std::size_t i = w->first; i < w->first + w->count; ++i) {
+      if (std::fabs(c.y[i] - w->line) > 1e-6 || std::fabs(c.vx[i] - w->vx) > 1e-6 || std::fabs(c.vy[i] - w->vy) > 1e-6)
+        throw InputError(c.source + ": grain " + std::to_string(i + 1) + ": a wall's grains must share one line and one velocity");
+      w->mass += g.mass[i];
+      wall_radius_max_ = std::max(wall_radius_max_, g.radius[i]);
+    }
+  }
+  if (!(top_.line > bottom_.line)) throw InputError(c.source + ": the top wall is not above the bottom wall");
+  for (std::size_t i = 0; i < nf; ++i)
+    if (!(g.y[i] > bottom_.line && g.y[i] < top_.line))
+      throw InputError(c.source + ": grain " + std::to_string(i + 1) + " is not between the walls");
+  top_.pressure_controlled = true;
+  top_.external_force = -scene_.box.length;  // P_w = 1
+  bottom_.pressure_controlled = bottom_pressure_controlled_;
+  bottom_.external_force = scene_.box.length;
+  e.mobile_count = flowing_;
+  e.box = PeriodicXBox{scene_.box.length, separation(), 0.0};
+  e.body_force = compaction_force_;
+}
+
 void WalledChannel::half_kick_walls(double dt) {
   const double half = 0.5 * dt;
   for (Wall* w : {&bottom_, &top_})
@@ -100,12 +136,14 @@ void WalledChannel::check_guards(const EngineType& e, const GuardContext& at) co
     }
 }
 
-void WalledChannel::start_wall_drive(EngineType& e, std::optional<double> top_velocity, UniformBodyForce body_force) {
+void WalledChannel::start_wall_drive(EngineType& e, std::optional<double> top_velocity, UniformBodyForce body_force,
+                                     bool start_profile) {
   if (top_velocity) {
     const double v_w = *top_velocity, h = separation();
     top_.vx = v_w;
     Grains& g = e.grains;
-    for (std::size_t i = 0; i < flowing_; ++i) g.vx[i] += v_w * (g.y[i] - bottom_.line) / h;
+    if (start_profile)
+      for (std::size_t i = 0; i < flowing_; ++i) g.vx[i] += v_w * (g.y[i] - bottom_.line) / h;
     e.box.height = h;
     e.box.shear_velocity = v_w;  // the list criterion measures against the mean shear
   }

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "core/scene.h"
+#include "dem/configuration.h"
 #include "dem/driver.h"
 #include "dem/engine.h"
 #include "dem/periodic_x_box.h"
@@ -46,6 +47,10 @@ class WalledChannel {
   WalledChannel(const Scene& scene, bool bottom_pressure_controlled, UniformBodyForce compaction_force);
 
   void build(EngineType& e, std::mt19937_64& rng, const std::function<bool()>& stop);
+  /// Grains and walls from a configuration: flowing grains, bottom wall, top wall (kinds 0, 1, 2),
+  /// each wall's grains on one line; the walls' velocities those of their grains.
+  void adopt(EngineType& e, const Configuration& c);
+  void observed(EngineType& e, double) { sum_wall_forces(e); }
   void initialised(EngineType& e) { sum_wall_forces(e); }
   double control_stress(const EngineType&) const { return top_.fy / scene_.box.length; }
 
@@ -88,9 +93,10 @@ class WalledChannel {
   const Wall& top() const { return top_; }
 
  protected:
-  /// Start the drive: the top wall at `top_velocity` in x with the grains' affine profile
-  /// imposed (PSG; none: the walls stay still in x), and `body_force` on the grains.
-  void start_wall_drive(EngineType& e, std::optional<double> top_velocity, UniformBodyForce body_force);
+  /// Start the drive: the top wall at `top_velocity` in x (PSG; none: the walls stay still in x),
+  /// with the grains' affine profile imposed when `start_profile`, and `body_force` on the grains.
+  void start_wall_drive(EngineType& e, std::optional<double> top_velocity, UniformBodyForce body_force,
+                        bool start_profile);
   Scene scene_;
 
  private:

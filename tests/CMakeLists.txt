@@ -123,6 +123,10 @@ add_test(NAME file_formats COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/file_formats.sh $
 # nlgran scene --template: every geometry's template runs, and its printed defaults are the defaults
 add_test(NAME cli_scene_template COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_scene_template.sh $<TARGET_FILE:nlgran>)
 
+# Configurations in and out: trajectory frames, export-config, run.initial, refusals
+add_test(NAME cli_configuration COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_configuration.sh $<TARGET_FILE:nlgran>
+         ${PROJECT_SOURCE_DIR}/scenes)
+
 # The same scene on 1 and 2 threads: profiles within their errors
 add_test(NAME threads_independent COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/threads_independent.sh $<TARGET_FILE:nlgran>
          ${PROJECT_SOURCE_DIR}/scenes ${CMAKE_CURRENT_SOURCE_DIR}/golden)

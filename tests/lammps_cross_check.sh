@@ -2,7 +2,10 @@
 # nlgran against LAMMPS on the same scene, through export-lammps / mpirun -np 2 lmp / import-lammps:
 # both engines start from nlgran's compacted packing and are measured by nlgran's code.
 #   lammps_cross_check.sh NLGRAN SCENE [REFERENCE.h5] [--strict]
-# REFERENCE: nlgran's run of SCENE (made here on 2 threads when not given). Always: bulk I within 5%,
+# REFERENCE: nlgran's run of SCENE (made here on 2 threads when not given).
+# Walled flows (PSG, PF): over the strips more than 2 d from the walls, I(y) within an RMS of log10
+# ratio 0.1 and D(y) within an RMS of 2 combined errors; mu, sigma_yy, phi, vx are reported.
+# PS: bulk I within 5%,
 # sigma_yy within 1%, phi within 0.5%, D within twice the combined error, I(y) within an RMS of log10
 # ratio 0.1. Bulk mu: within 3% with --strict (the validation case, PS H = L = 40: errors 0.3%),
 # within 5% in the small case of the default suite: one 402-grain run resolves no better (measured:
@@ -12,11 +15,11 @@
 set -u
 nlgran=$1 scene=$2 reference=${3:-} strict=${4:-}
 [[ $reference == --strict ]] && { strict=--strict; reference=""; }
-# refusals need no LAMMPS: a geometry not bridged yet, a folder without a case (exit 2, one line)
+# refusals need no LAMMPS: a law not bridged yet, a folder without a case (exit 2, one line)
 here=$(cd "$(dirname "$0")" && pwd)
 tmp=$(mktemp -d)
-"$nlgran" export-lammps "$here/../scenes/quick/psg-H20.toml" -o "$tmp/x" -q 2>"$tmp/err"; rc=$?
-{ [[ $rc == 2 && ! -e $tmp/x ]] && grep -q "plane_shear scenes so far" "$tmp/err"; } || { echo "FAIL export-lammps of a PSG scene: exit $rc, $(cat "$tmp/err")"; exit 1; }
+"$nlgran" export-lammps "$here/../scenes/quick/psg-H20.toml" --set grains.contact=hertz -o "$tmp/x" -q 2>"$tmp/err"; rc=$?
+{ [[ $rc == 2 && ! -e $tmp/x ]] && grep -q "exports the linear law so far" "$tmp/err"; } || { echo "FAIL export-lammps of a Hertz scene: exit $rc, $(cat "$tmp/err")"; exit 1; }
 mkdir "$tmp/empty"
 "$nlgran" import-lammps "$tmp/empty" --scene "$scene" -o "$tmp/r.h5" -q 2>"$tmp/err"; rc=$?
 { [[ $rc == 2 && ! -e $tmp/r.h5 ]] && [[ $(wc -l < "$tmp/err") == 1 ]]; } || { echo "FAIL import-lammps of an empty folder: exit $rc, $(cat "$tmp/err")"; exit 1; }
@@ -44,25 +47,52 @@ a, b, strict = h5py.File(sys.argv[1], "r"), h5py.File(sys.argv[2], "r"), sys.arg
 bad = []
 if b["run"].attrs["engine"] != "lammps" or a["run"].attrs["engine"] != "nlgran":
     bad.append("engine attributes")
-def bulk(f, q): return f["bulk/" + q][()], f["bulk/" + q + "_err"][()]
-for q, tol in (("mu", 0.03 if strict else 0.05), ("inertial_number", 0.05), ("sigma_yy", 0.01), ("phi", 0.005)):
-    (x, ex), (y, ey) = bulk(a, q), bulk(b, q)
-    rel, z = y / x - 1, abs(y - x) / np.hypot(ex, ey)
-    ok = abs(rel) <= tol
-    print(f"{'ok  ' if ok else 'FAIL'} bulk {q}: nlgran {x:.4f} +- {ex:.4f}, LAMMPS {y:.4f} +- {ey:.4f} "
-          f"({rel * 100:+.1f}%, tolerance {tol * 100:.1f}%; {z:.2f} combined errors)")
-    if not ok: bad.append(q)
-(x, ex), (y, ey) = bulk(a, "diffusivity"), bulk(b, "diffusivity")
-z = abs(y - x) / np.hypot(ex, ey)
-print(f"{'ok  ' if z <= 2 else 'FAIL'} bulk D: nlgran {x:.5f} +- {ex:.5f}, LAMMPS {y:.5f} +- {ey:.5f} ({z:.2f} combined errors, tolerance 2)")
-if z > 2: bad.append("D")
-I1, I2 = a["profiles/inertial_number"][:], b["profiles/inertial_number"][:]
+geometry = a.attrs["geometry"]
+if b.attrs["geometry"] != geometry: bad.append("geometry")
+y = a["profiles/y"][:]
+if geometry == "plane_shear":
+    keep = np.ones(len(y), bool)
+    def bulk(f, q): return f["bulk/" + q][()], f["bulk/" + q + "_err"][()]
+    for q, tol in (("mu", 0.03 if strict else 0.05), ("inertial_number", 0.05), ("sigma_yy", 0.01), ("phi", 0.005)):
+        (x, ex), (v, ev) = bulk(a, q), bulk(b, q)
+        rel, z = v / x - 1, abs(v - x) / np.hypot(ex, ev)
+        ok = abs(rel) <= tol
+        print(f"{'ok  ' if ok else 'FAIL'} bulk {q}: nlgran {x:.4f} +- {ex:.4f}, LAMMPS {v:.4f} +- {ev:.4f} "
+              f"({rel * 100:+.1f}%, tolerance {tol * 100:.1f}%; {z:.2f} combined errors)")
+        if not ok: bad.append(q)
+    (x, ex), (v, ev) = bulk(a, "diffusivity"), bulk(b, "diffusivity")
+    z = abs(v - x) / np.hypot(ex, ev)
+    print(f"{'ok  ' if z <= 2 else 'FAIL'} bulk D: nlgran {x:.5f} +- {ex:.5f}, LAMMPS {v:.5f} +- {ev:.5f} ({z:.2f} combined errors, tolerance 2)")
+    if z > 2: bad.append("D")
+    (x, ex), (v, ev) = bulk(a, "dv"), bulk(b, "dv")
+    print(f"     bulk dv: nlgran {x:.4f} +- {ex:.4f}, LAMMPS {v:.4f} +- {ev:.4f}")
+else:
+    # walled flows: the strips more than 2 d from either wall (the scores' margin)
+    if len(b["profiles/y"]) != len(y): bad.append("strip count")
+    y = y[: len(b["profiles/y"])]
+    top = y[-1] + 0.5 * (y[1] - y[0])
+    keep = (y > 2) & (y < top - 2)
+    def z_of(q):
+        x, v = a["profiles/" + q][:][keep], b["profiles/" + q][:][keep]
+        e = np.hypot(a["profiles/" + q + "_err"][:][keep], b["profiles/" + q + "_err"][:][keep])
+        ok = np.isfinite(x) & np.isfinite(v) & (e > 0)
+        return x[ok], v[ok], (v[ok] - x[ok]) / e[ok]
+    for q in ("mu", "sigma_yy", "phi", "vx_transport"):
+        x, v, z = z_of(q)
+        print(f"     {q:13s}(y): RMS (LAMMPS - nlgran) / combined error {np.sqrt(np.mean(z ** 2)):.2f}, mean {np.mean(z):+.2f} over {len(z)} strips")
+    x, v, z = z_of("diffusivity")
+    rms = float(np.sqrt(np.mean(z ** 2)))
+    ok = rms <= 2
+    print(f"{'ok  ' if ok else 'FAIL'} D(y): RMS (LAMMPS - nlgran) / combined error {rms:.2f} over {len(z)} strips (tolerance 2); "
+          f"strip mean nlgran {np.mean(x):.5f}, LAMMPS {np.mean(v):.5f}")
+    if not ok: bad.append("D(y)")
+    for s in ("separation", "top_wall_normal_stress", "top_wall_stress_ratio", "mean_vx"):
+        if s in a["series"] and s in b["series"]:
+            print(f"     series {s}: nlgran {np.mean(a['series/' + s][:]):.4f}, LAMMPS {np.mean(b['series/' + s][:]):.4f}")
+I1, I2 = a["profiles/inertial_number"][:][: len(keep)][keep], b["profiles/inertial_number"][:][: len(keep)][keep]
 ok = (I1 > 0) & (I2 > 0)
 rms = float(np.sqrt(np.mean(np.log10(I2[ok] / I1[ok]) ** 2)))
 print(f"{'ok  ' if rms <= 0.1 else 'FAIL'} I(y): RMS of log10(LAMMPS / nlgran) {rms:.3f} over {ok.sum()} strips (tolerance 0.1)")
 if rms > 0.1: bad.append("I(y)")
-for q in ("dv",):
-    (x, ex), (y, ey) = bulk(a, q), bulk(b, q)
-    print(f"     bulk {q}: nlgran {x:.4f} +- {ex:.4f}, LAMMPS {y:.4f} +- {ey:.4f}")
 sys.exit(1 if bad else 0)
 PY

@@ -101,10 +101,25 @@ TEST_CASE("cage escapes and trajectories are recorded when the scene asks", "[de
   s.measure.trajectory_every = 2.0;
   const auto sim = dem::make_simulation(s, 1);
   const RunData d = sim->run();
-  // frames every 2 t_i over 40 t_i, each with every flowing grain
+  // frames every 2 t_i over 40 t_i, each a complete configuration: every grain, walls included
   CHECK(d.trajectory_t.size() == Approx(20).margin(1));
-  CHECK(d.trajectory_x.size() == d.trajectory_t.size() * std::size_t(d.trajectory_grains));
-  CHECK(d.trajectory_grains == d.stats.grains);
+  CHECK(d.trajectory_grains == d.stats.grains + d.stats.wall_grains);
+  for (const auto* v : {&d.trajectory_x, &d.trajectory_y, &d.trajectory_vx, &d.trajectory_vy, &d.trajectory_omega})
+    CHECK(v->size() == d.trajectory_t.size() * std::size_t(d.trajectory_grains));
+  REQUIRE(d.trajectory_kind.size() == std::size_t(d.trajectory_grains));
+  std::int64_t kinds[3] = {0, 0, 0};
+  for (std::int8_t k : d.trajectory_kind) ++kinds[k];
+  CHECK(kinds[0] == d.stats.grains);
+  CHECK(kinds[1] > 0);
+  CHECK(kinds[1] + kinds[2] == d.stats.wall_grains);
+  // the top wall moves at v_w in every frame, the bottom wall stays; wall grains do not spin
+  const std::size_t n = std::size_t(d.trajectory_grains), last = (d.trajectory_t.size() - 1) * n;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (d.trajectory_kind[i] == 2) CHECK(d.trajectory_vx[last + i] == Approx(0.316));
+    if (d.trajectory_kind[i] == 1) CHECK(d.trajectory_vx[last + i] == 0.0);
+    if (d.trajectory_kind[i] != 0) CHECK(d.trajectory_omega[last + i] == 0.0);
+    CHECK(d.trajectory_diameter[i] > 0.5);
+  }
   // escapes happen, faster where the flow is faster (top half against bottom half)
   REQUIRE(!d.event_t.empty());
   const auto& nu = d.profiles.columns.at("cage_escape_rate").value;

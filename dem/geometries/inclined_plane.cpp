@@ -18,9 +18,11 @@
 #include <cstdint>
 #include <memory>
 #include <sstream>
+#include <string>
 
 #include "core/error.h"
 #include "core/units.h"
+#include "dem/configuration.h"
 #include "dem/driver.h"
 #include "dem/engine.h"
 #include "dem/packing.h"
@@ -81,10 +83,32 @@ class InclinedPlaneGeometry {
     e.box = PeriodicXBox{L, scene_.box.height, 0.0};
     e.body_force = UniformBodyForce{0.0, -cos_};
   }
+  /// The layer and its base from a configuration: flowing grains, then the base (kind 1) on y = 0.
+  void adopt(EngineType& e, const Configuration& c) {
+    const std::size_t nf = c.count(Configuration::flowing), nb = c.count(Configuration::bottom_wall);
+    if (nf == 0 || nb == 0 || nf + nb != c.size())
+      throw InputError(c.source + ": an inclined plane needs flowing grains and base grains (kinds 0 and 1) only");
+    set_grains(c, e.grains);
+    Grains& g = e.grains;
+    flowing_ = nf;
+    base_top_ = 0;
+    weight_ = 0;
+    for (std::size_t i = 0; i < nf; ++i) weight_ += g.mass[i] * cos_;
+    for (std::size_t i = nf; i < c.size(); ++i) {
+      if (std::fabs(c.y[i]) > 1e-6 || c.vx[i] != 0 || c.vy[i] != 0)
+        throw InputError(c.source + ": grain " + std::to_string(i + 1) + ": the base's grains must rest on y = 0");
+      base_top_ = std::max(base_top_, g.radius[i]);
+      g.vx[i] = g.vy[i] = 0;
+    }
+    e.mobile_count = flowing_;
+    e.box = PeriodicXBox{scene_.box.length, scene_.box.height, 0.0};
+    e.body_force = UniformBodyForce{0.0, -cos_};
+  }
+  void observed(EngineType& e, double) { sum_base_force(e); }
   void initialised(EngineType& e) { sum_base_force(e); }
 
   double control_stress(const EngineType&) const { return -base_fy_ / weight_; }
-  void start_drive(EngineType& e) {
+  void start_drive(EngineType& e, bool) {
     start_steps_ = scene_.drive.start_angle > 0 ? std::llround(scene_.drive.start_time / e.dt) : 0;
     const double start = radians(scene_.drive.start_angle);
     e.body_force = start_steps_ > 0 ? UniformBodyForce{std::sin(start), -std::cos(start)} : UniformBodyForce{sin_, -cos_};

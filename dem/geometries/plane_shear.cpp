@@ -11,7 +11,10 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <string>
 
+#include "core/error.h"
+#include "dem/configuration.h"
 #include "dem/driver.h"
 #include "dem/engine.h"
 #include "dem/lees_edwards.h"
@@ -45,14 +48,29 @@ class PlaneShearGeometry {
     generate_loose_packing(req, rng, e.grains);
     e.box = LeesEdwardsBox{scene_.box.length, scene_.box.height, 0.0, 0.0};
   }
+  void adopt(EngineType& e, const Configuration& c) {
+    if (c.count(Configuration::flowing) != c.size())
+      throw InputError(c.source + ": plane shear has no walls, but the configuration has wall grains");
+    if (!(c.height > 0) || !std::isfinite(c.height)) throw InputError(c.source + ": no cell height (the box's y extent)");
+    set_grains(c, e.grains);
+    for (std::size_t i = 0; i < c.size(); ++i)
+      if (c.y[i] < 0 || c.y[i] >= c.height)
+        throw InputError(c.source + ": grain " + std::to_string(i + 1) + " is outside the cell [0, H) in y");
+    e.box = LeesEdwardsBox{c.length, c.height, 0.0, 0.0};
+  }
+  void observed(EngineType& e, double box_height) {
+    e.box.height = box_height;
+    e.box.shear_velocity = shearing_ ? shear_rate_ * box_height : 0.0;
+  }
   void initialised(EngineType&) {}
 
   double control_stress(const EngineType& e) const { return normal_stress(e); }
 
-  void start_drive(EngineType& e) {
+  void start_drive(EngineType& e, bool start_profile) {
     auto& g = e.grains;
     const double centre = 0.5 * e.box.height;
-    for (std::size_t i = 0; i < g.size(); ++i) g.vx[i] += shear_rate_ * (g.y[i] - centre);
+    if (start_profile)
+      for (std::size_t i = 0; i < g.size(); ++i) g.vx[i] += shear_rate_ * (g.y[i] - centre);
     e.box.shear_velocity = shear_rate_ * e.box.height;
     shearing_ = true;
   }

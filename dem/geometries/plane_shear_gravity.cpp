@@ -21,8 +21,8 @@ class PlaneShearGravityGeometry : public WalledChannel {
       throw InputError(scene.source_path + ": the PSG driver needs geometry = \"plane_shear_gravity\"");
   }
 
-  void start_drive(EngineType& e) {
-    start_wall_drive(e, scene_.drive.wall_velocity, UniformBodyForce{0.0, -scene_.drive.gravity});
+  void start_drive(EngineType& e, bool start_profile) {
+    start_wall_drive(e, scene_.drive.wall_velocity, UniformBodyForce{0.0, -scene_.drive.gravity}, start_profile);
   }
 
   void msd_frame(const EngineType& e, double scale, int strips, std::vector<double>& y_by_id,

@@ -21,7 +21,7 @@ class PoiseuilleGeometry : public WalledChannel {
       throw InputError(scene.source_path + ": the PF driver needs geometry = \"poiseuille\"");
   }
 
-  void start_drive(EngineType& e) { start_wall_drive(e, std::nullopt, UniformBodyForce{scene_.drive.gravity, 0.0}); }
+  void start_drive(EngineType& e, bool) { start_wall_drive(e, std::nullopt, UniformBodyForce{scene_.drive.gravity, 0.0}, false); }
 
   void msd_frame(const EngineType& e, double scale, int strips, std::vector<double>& y_by_id,
                  std::vector<int>& strip_by_id) const {
