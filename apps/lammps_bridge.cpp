@@ -11,6 +11,7 @@
 #include <vector>
 #include <sstream>
 
+#include "apps/configuration_file.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/provenance.h"
@@ -266,7 +267,7 @@ std::string lammps_input(const Scene& scene, const dem::LinearLaw& law, double r
        << "thermo 10000\nthermo_style custom step time ly press\n";
   } else {
     in << "group flow type 1\ngroup bottom type 2\n" << (top ? "group top type 3\n" : "")
-       << "fix move flow nve/sphere\n";
+       << "fix move flow nve/sphere disc\n";
     if (geo == Geometry::plane_shear_gravity || geo == Geometry::inclined_plane)
       in << "fix base bottom freeze\n";
     if (geo == Geometry::plane_shear_gravity)
@@ -310,8 +311,9 @@ LammpsExport export_lammps(const Scene& scene, const std::string& dir, int threa
   require_bridged(scene);
   const dem::LinearLaw law = std::get<dem::LinearLaw>(dem::contact_law(scene.grains));
   std::unique_ptr<dem::Simulation> sim = dem::make_simulation(scene, threads);
-  // nlgran's packing and compaction, and the start of the drive (the affine profile, the wall's
-  // velocity): both engines start the warm-up from this state
+  // nlgran's packing and compaction (or the scene's run.initial), and the start of the drive (the
+  // affine profile, the wall's velocity): both engines start the warm-up from this state
+  if (!scene.run.initial.empty()) sim->start_from(initial_configuration(scene));
   sim->drive_steps(0);
   const Configuration c = configuration_of(*sim, scene);
   const double dt = sim->counters().dt;

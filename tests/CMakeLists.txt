@@ -137,7 +137,16 @@ set_tests_properties(threads_independent PROPERTIES TIMEOUT 300 PROCESSORS 2)
 add_test(NAME lammps_cross_check COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lammps_cross_check.sh $<TARGET_FILE:nlgran>
          ${PROJECT_SOURCE_DIR}/scenes/quick/ps-H20-I0.05.toml ${CMAKE_CURRENT_SOURCE_DIR}/golden/ps-H20-I0.05.h5)
 set_tests_properties(lammps_cross_check PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 PROCESSORS 2)
+# the contact law, nlgran against LAMMPS: three grains, an oblique impact and a wall impact
+add_test(NAME lammps_collisions COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lammps_collisions.sh $<TARGET_FILE:nlgran>)
+set_tests_properties(lammps_collisions PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 # validation: PS H = L = 40 at I = 0.05 (1600 grains, 500 t_i), mu within 3% and I within 5%
 add_test(NAME validation_lammps_ps COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lammps_cross_check.sh $<TARGET_FILE:nlgran>
          ${PROJECT_SOURCE_DIR}/scenes/validation/ps-H40-I0.05.toml --strict)
 set_tests_properties(validation_lammps_ps PROPERTIES LABELS validation SKIP_RETURN_CODE 77 TIMEOUT 3600 PROCESSORS 2)
+# validation: the quick PSG and PF, three seeds by each engine (about 8 minutes each here)
+foreach(flow psg-H20 pf-H20)
+  add_test(NAME validation_lammps_${flow} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lammps_ensemble.sh $<TARGET_FILE:nlgran>
+           ${PROJECT_SOURCE_DIR}/scenes/quick/${flow}.toml 3)
+  set_tests_properties(validation_lammps_${flow} PROPERTIES LABELS validation SKIP_RETURN_CODE 77 TIMEOUT 3600 PROCESSORS 2)
+endforeach()

@@ -5,7 +5,7 @@
 # not resolve its profiles: between two nlgran seeds of the quick PSG the RMS of log10 I ratio is
 # 0.10-0.23 and of the quick PF 0.32-0.35 (the sub-yield creep and the plug). The ensembles compare
 # the engines' means against their seed-to-seed scatter.
-#   lammps_ensemble.sh NLGRAN SCENE SEEDS [OUT.json]
+#   lammps_ensemble.sh NLGRAN SCENE SEEDS [OUT.json]     (env SET="--set KEY=VALUE ...": both engines)
 # Over the strips more than 2 d from the walls (the scores' margin), with se = the standard error
 # of the difference of the two means from each engine's seed scatter:
 #   asserted: I(y) within an RMS of log10(mean LAMMPS / mean nlgran) of 0.1, over the strips whose
@@ -22,9 +22,9 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 start=$(date +%s)
 for ((s = 1; s <= seeds; ++s)); do
-  "$nlgran" run "$scene" --set seed=$s -o "$work/nlgran-$s.h5" --threads 2 -q 2>/dev/null ||
+  "$nlgran" run "$scene" ${SET:-} --set seed=$s -o "$work/nlgran-$s.h5" --threads 2 -q 2>/dev/null ||
     { echo "FAIL nlgran run seed $s"; exit 1; }
-  "$nlgran" export-lammps "$scene" --set seed=$s -o "$work/case" --threads 2 -q || { echo "FAIL export-lammps seed $s"; exit 1; }
+  "$nlgran" export-lammps "$scene" ${SET:-} --set seed=$s -o "$work/case" --threads 2 -q || { echo "FAIL export-lammps seed $s"; exit 1; }
   (cd "$work/case" && mpirun "${root[@]}" -np 2 lmp -in in.lammps -log log.lammps > lammps.out 2>&1) ||
     { echo "FAIL LAMMPS seed $s:"; tail -20 "$work/case/lammps.out"; exit 1; }
   "$nlgran" import-lammps "$work/case" -o "$work/lammps-$s.h5" -q || { echo "FAIL import-lammps seed $s"; exit 1; }
