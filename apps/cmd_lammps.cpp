@@ -32,7 +32,7 @@ struct ConfigOptions {
 void add_lammps_commands(CLI::App& app, Action& action) {
   auto eo = std::make_shared<ExportOptions>();
   CLI::App* ex = app.add_subcommand("export-lammps", "Write a LAMMPS case of a scene, from nlgran's compacted packing");
-  ex->add_option("scene", eo->scene, "Scene file (TOML); plane_shear with the linear law so far")->required()->check(CLI::ExistingFile);
+  ex->add_option("scene", eo->scene, "Scene file (TOML): any geometry, the linear or the Hertz law")->required()->check(CLI::ExistingFile);
   ex->add_option("-o,--output", eo->output, "Folder of the case: data.lammps, in.lammps, steps.txt, scene.toml, job.slurm")->required();
   ex->add_option("--threads", eo->threads, "Threads for nlgran's packing and compaction (default: all cores)")
       ->check(CLI::Range(1, max_threads()));

@@ -34,9 +34,6 @@ std::string num(double v) {
 }
 
 void require_bridged(const Scene& scene) {
-  if (scene.grains.contact != "linear")
-    throw InputError(scene.source_path + ": grains.contact = \"" + scene.grains.contact +
-                     "\": the LAMMPS bridge exports the linear law so far");
   if (scene.geometry == Geometry::inclined_plane && scene.drive.start_angle > 0)
     throw InputError(scene.source_path + ": drive.start_angle: the LAMMPS bridge runs the inclined plane at one angle");
 }
@@ -223,7 +220,41 @@ Configuration read_lammps_data(const std::string& path, std::vector<std::size_t>
 }
 
 namespace {
-std::string lammps_input(const Scene& scene, const dem::LinearLaw& law, double restitution, double dt,
+/// The deck's contact law: pair_coeff and a comment on how its damping matches nlgran's.
+struct DeckLaw {
+  std::string pair_coeff, comment;
+  double restitution = 0;  ///< the e' passed to damping tsuji
+};
+
+DeckLaw deck_law(const Scene& scene) {
+  DeckLaw d;
+  std::ostringstream p, c;
+  const dem::ContactLaw law = dem::contact_law(scene.grains);
+  if (const auto* l = std::get_if<dem::LinearLaw>(&law)) {
+    d.restitution = tsuji_restitution_for_alpha(2 * l->damping_ratio);
+    p << "hooke " << num(l->normal_stiffness) << ' ' << num(d.restitution) << " tangential linear_history "
+      << num(l->tangential_stiffness) << " 0.0 " << num(l->friction) << " damping tsuji limit_damping";
+    c << "# Contact law: nlgran's linear law. damping tsuji gives eta_n = alpha sqrt(m_eff k_n) for every pair, as\n"
+      << "# nlgran; its e' = " << num(d.restitution) << " is the e whose Tsuji alpha equals nlgran's 2 zeta = "
+      << num(2 * l->damping_ratio) << " (the clamped dashpot of e = " << num(scene.grains.restitution) << ").\n";
+  } else {
+    const auto& h = std::get<dem::HertzLaw>(law);
+    d.restitution = tsuji_restitution_for_alpha(h.alpha);
+    p << "hertz " << num(h.normal_stiffness) << ' ' << num(d.restitution) << " tangential mindlin "
+      << num(h.tangential_stiffness) << " 0.0 " << num(h.friction) << " damping tsuji limit_damping";
+    c << "# Contact law: nlgran's Hertz-Mindlin law (f_n = k_n a delta, a = sqrt(R_eff delta); Mindlin k_t a), as LAMMPS\n"
+      << "# writes it. damping tsuji gives eta_n = alpha sqrt(m_eff k_n a); its e' = " << num(d.restitution)
+      << " is the e whose Tsuji alpha equals nlgran's alpha = " << num(h.alpha) << "\n"
+      << "# (the alpha of the clamped collision of e = " << num(scene.grains.restitution) << ").\n";
+  }
+  c << "# nlgran weights the dashpot on a contact's first step and evaluates it at the end-of-step velocity;\n"
+    << "# LAMMPS at the half-step velocity (an O(dt) difference: use dt_fraction <= 0.01 for creeping flows).\n";
+  d.pair_coeff = p.str();
+  d.comment = c.str();
+  return d;
+}
+
+std::string lammps_input(const Scene& scene, const DeckLaw& law, double dt,
                          std::int64_t warm, std::int64_t meas, const Configuration& c) {
   const double L = scene.box.length;
   const Geometry geo = scene.geometry;
@@ -234,10 +265,7 @@ std::string lammps_input(const Scene& scene, const dem::LinearLaw& law, double r
      << "# Then: nlgran import-lammps THIS_DIR -o run.h5\n"
      << "# Units: lj with d = rho = 1 and the scene's stress unit (2D: mass per area, force per length).\n"
      << "# Types: 1 flowing grains, 2 bottom wall (or base), 3 top wall.\n"
-     << "# Contact law: nlgran's linear law. damping tsuji gives eta_n = alpha sqrt(m_eff k_n) for every pair, as\n"
-     << "# nlgran; its e' = " << num(restitution) << " is the e whose Tsuji alpha equals nlgran's 2 zeta = "
-     << num(2 * law.damping_ratio) << " (the clamped dashpot of e = " << num(scene.grains.restitution)
-     << "). nlgran weights the dashpot on a contact's first step (a difference of order dt).\n";
+     << law.comment;
   if (geo == Geometry::plane_shear)
     in << "# Pressure: nph/sphere on y at P = 1 (nlgran: an affine servo of the cell height).\n";
   if (geo == Geometry::plane_shear_gravity || geo == Geometry::poiseuille)
@@ -250,8 +278,7 @@ std::string lammps_input(const Scene& scene, const dem::LinearLaw& law, double r
      << "comm_modify vel yes\nnewton off\n"
      << "read_data data.lammps\nset group all density/disc 1.0\n"
      << "pair_style granular\n"
-     << "pair_coeff * * hooke " << num(law.normal_stiffness) << ' ' << num(restitution) << " tangential linear_history "
-     << num(law.tangential_stiffness) << " 0.0 " << num(law.friction) << " damping tsuji limit_damping\n"
+     << "pair_coeff * * " << law.pair_coeff << "\n"
      << "neighbor 0.2 bin\nneigh_modify delay 0 every 1 check yes";
   const std::size_t bottom = c.count(Configuration::bottom_wall), top = c.count(Configuration::top_wall);
   if (bottom) in << " exclude type 2 2";
@@ -309,7 +336,7 @@ std::string lammps_input(const Scene& scene, const dem::LinearLaw& law, double r
 
 LammpsExport export_lammps(const Scene& scene, const std::string& dir, int threads) {
   require_bridged(scene);
-  const dem::LinearLaw law = std::get<dem::LinearLaw>(dem::contact_law(scene.grains));
+  const DeckLaw law = deck_law(scene);
   std::unique_ptr<dem::Simulation> sim = dem::make_simulation(scene, threads);
   // nlgran's packing and compaction (or the scene's run.initial), and the start of the drive (the
   // affine profile, the wall's velocity): both engines start the warm-up from this state
@@ -324,7 +351,7 @@ LammpsExport export_lammps(const Scene& scene, const std::string& dir, int threa
   out.dt = dt;
   out.warmup_steps = std::llround(scene.run.warmup / dt);
   out.measured_steps = std::max<std::int64_t>(1, std::llround(scene.run.duration / dt));
-  out.lammps_restitution = tsuji_restitution_for_alpha(2 * law.damping_ratio);
+  out.lammps_restitution = law.restitution;
   out.dump_steps = std::int64_t(steps.size());
 
   ensure_directory(dir);
@@ -342,7 +369,7 @@ LammpsExport export_lammps(const Scene& scene, const std::string& dir, int threa
   }
   write_text_file(dir + "/scene.toml", "scene", scene.source_text);
   write_text_file(dir + "/in.lammps", "LAMMPS input",
-                  lammps_input(scene, law, out.lammps_restitution, dt, out.warmup_steps, out.measured_steps, c));
+                  lammps_input(scene, law, dt, out.warmup_steps, out.measured_steps, c));
   {
     std::ostringstream j;
     j << "#!/bin/bash\n# Slurm template for this case: edit the resources, then sbatch job.slurm here.\n"

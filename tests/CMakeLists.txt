@@ -144,9 +144,11 @@ set_tests_properties(lammps_collisions PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 30
 add_test(NAME validation_lammps_ps COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lammps_cross_check.sh $<TARGET_FILE:nlgran>
          ${PROJECT_SOURCE_DIR}/scenes/validation/ps-H40-I0.05.toml --strict)
 set_tests_properties(validation_lammps_ps PROPERTIES LABELS validation SKIP_RETURN_CODE 77 TIMEOUT 3600 PROCESSORS 2)
-# validation: the quick PSG and PF, three seeds by each engine (about 8 minutes each here)
+# validation: the quick PSG and PF, three seeds by each engine, at dt_fraction = 0.01 (at the
+# default 0.02 LAMMPS's PSG creeps 23% faster than at 0.01, nlgran's moves by 3%: docs/lammps.md)
 foreach(flow psg-H20 pf-H20)
   add_test(NAME validation_lammps_${flow} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lammps_ensemble.sh $<TARGET_FILE:nlgran>
            ${PROJECT_SOURCE_DIR}/scenes/quick/${flow}.toml 3)
-  set_tests_properties(validation_lammps_${flow} PROPERTIES LABELS validation SKIP_RETURN_CODE 77 TIMEOUT 3600 PROCESSORS 2)
+  set_tests_properties(validation_lammps_${flow} PROPERTIES LABELS validation SKIP_RETURN_CODE 77 TIMEOUT 3600 PROCESSORS 2
+                       ENVIRONMENT "SET=--set run.dt_fraction=0.01")
 endforeach()

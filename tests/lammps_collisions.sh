@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The contact law, one engine against the other: three grains between the rough walls of a PSG
+# The contact laws (linear and Hertz-Mindlin), one engine against the other: three grains between the rough walls of a PSG
 # (no gravity): an oblique, frictional grain-grain impact and a grain striking the fixed bottom
 # wall at an angle. The same configuration (run.initial) runs in nlgran and, through export-lammps
 # / lmp / import-lammps, in LAMMPS; the velocities and spins of the three grains after the impacts
@@ -47,20 +47,25 @@ trajectory_every = 0.5
 msd_origins = 2
 msd_lags = 4
 EOF
-"$nlgran" run three.toml -o nlgran.h5 --threads 1 -q 2>/dev/null || { echo "FAIL nlgran run"; exit 1; }
-"$nlgran" export-lammps three.toml -o case -q || { echo "FAIL export-lammps"; exit 1; }
-(cd case && lmp -in in.lammps -log log.lammps > lammps.out 2>&1) || { echo "FAIL LAMMPS:"; tail -5 case/lammps.out; exit 1; }
-"$nlgran" import-lammps case -o lammps.h5 -q || { echo "FAIL import-lammps"; exit 1; }
-/usr/bin/python3 - nlgran.h5 lammps.h5 <<'PY'
+fail=0
+for law in linear hertz; do
+"$nlgran" run three.toml --set grains.contact=\"$law\" -o nlgran-$law.h5 --threads 1 -q 2>/dev/null || { echo "FAIL nlgran run ($law)"; exit 1; }
+"$nlgran" export-lammps three.toml --set grains.contact=\"$law\" -o case-$law -q || { echo "FAIL export-lammps ($law)"; exit 1; }
+(cd case-$law && lmp -in in.lammps -log log.lammps > lammps.out 2>&1) || { echo "FAIL LAMMPS ($law):"; tail -5 case-$law/lammps.out; exit 1; }
+"$nlgran" import-lammps case-$law -o lammps-$law.h5 -q || { echo "FAIL import-lammps ($law)"; exit 1; }
+/usr/bin/python3 - nlgran-$law.h5 lammps-$law.h5 $law <<'PY' || fail=1
 import sys, h5py, numpy as np
 a, b = h5py.File(sys.argv[1], "r")["trajectory"], h5py.File(sys.argv[2], "r")["trajectory"]
+law = sys.argv[3]
 bad = not np.allclose(a["t"][:], b["t"][:])
 for q in ("vx", "vy", "omega"):
     x, y = a[q][-1][:3], b[q][-1][:3]
     d = float(np.max(np.abs(x - y)))
     ok = d <= 0.01 and np.all(np.abs(x) > 0.05)  # every grain was hit (nothing still at rest)
     bad |= not ok
-    print(f"{'ok  ' if ok else 'FAIL'} {q:5s} after the impacts: nlgran {np.round(x, 4)}, LAMMPS {np.round(y, 4)}, "
+    print(f"{'ok  ' if ok else 'FAIL'} {law:6s} {q:5s} after the impacts: nlgran {np.round(x, 4)}, LAMMPS {np.round(y, 4)}, "
           f"largest difference {d:.4f} (tolerance 0.01)")
 sys.exit(1 if bad else 0)
 PY
+done
+exit $fail

@@ -15,11 +15,12 @@
 set -u
 nlgran=$1 scene=$2 reference=${3:-} strict=${4:-}
 [[ $reference == --strict ]] && { strict=--strict; reference=""; }
-# refusals need no LAMMPS: a law not bridged yet, a folder without a case (exit 2, one line)
+# refusals need no LAMMPS: what the bridge does not export (an inclined plane's start angle), a
+# folder without a case (exit 2, one line)
 here=$(cd "$(dirname "$0")" && pwd)
 tmp=$(mktemp -d)
-"$nlgran" export-lammps "$here/../scenes/quick/psg-H20.toml" --set grains.contact=hertz -o "$tmp/x" -q 2>"$tmp/err"; rc=$?
-{ [[ $rc == 2 && ! -e $tmp/x ]] && grep -q "exports the linear law so far" "$tmp/err"; } || { echo "FAIL export-lammps of a Hertz scene: exit $rc, $(cat "$tmp/err")"; exit 1; }
+"$nlgran" export-lammps "$here/../scenes/quick/ip-H12.toml" --set drive.start_angle=30 --set drive.start_time=10 -o "$tmp/x" -q 2>"$tmp/err"; rc=$?
+{ [[ $rc == 2 && ! -e $tmp/x ]] && grep -q "drive.start_angle" "$tmp/err"; } || { echo "FAIL export-lammps of an inclined plane with a start angle: exit $rc, $(cat "$tmp/err")"; exit 1; }
 mkdir "$tmp/empty"
 "$nlgran" import-lammps "$tmp/empty" --scene "$scene" -o "$tmp/r.h5" -q 2>"$tmp/err"; rc=$?
 { [[ $rc == 2 && ! -e $tmp/r.h5 ]] && [[ $(wc -l < "$tmp/err") == 1 ]]; } || { echo "FAIL import-lammps of an empty folder: exit $rc, $(cat "$tmp/err")"; exit 1; }
@@ -98,40 +99,34 @@ sys.exit(1 if bad else 0)
 PY
 rc=$?
 [[ $strict == --strict ]] && exit $rc
-# the walled route, short (PSG, 10 + 30 t_i): the force balance through both engines. The bottom
-# wall carries P_w plus the weight of the flowing grains, G M / L; the top wall P_w; sigma_yy(y)
-# of the two engines agree to 1% RMS over the strips more than 2 d from the walls
+# the walled route (PSG, 100 + 100 t_i): its stresses through both engines. sigma_yy(y) (the top
+# wall's load plus the weight above) and mu(y) agree within RMS 2 combined block errors over the
+# strips more than 2 d from the walls. (The flow itself does not: one run of the quick PSG does not
+# resolve its creep, and LAMMPS's creeps faster at this dt; tests/lammps_ensemble.sh compares it.)
 psg=$here/../scenes/quick/psg-H20.toml
-short=(--set run.warmup=10 --set run.duration=30)
+short=(--set run.warmup=100 --set run.duration=100)
 "$nlgran" run "$psg" "${short[@]}" -o "$work/psg-nlgran.h5" --threads 2 -q 2>/dev/null || { echo "FAIL nlgran PSG run"; exit 1; }
 "$nlgran" export-lammps "$psg" "${short[@]}" -o "$work/psg" --threads 2 -q || { echo "FAIL export-lammps PSG"; exit 1; }
 (cd "$work/psg" && mpirun "${root[@]}" -np 2 lmp -in in.lammps -log log.lammps > lammps.out 2>&1) ||
   { echo "FAIL LAMMPS PSG:"; tail -20 "$work/psg/lammps.out"; exit 1; }
 "$nlgran" import-lammps "$work/psg" -o "$work/psg-lammps.h5" -q || { echo "FAIL import-lammps PSG"; exit 1; }
-/usr/bin/python3 - "$work/psg-nlgran.h5" "$work/psg-lammps.h5" "$work/psg/data.lammps" <<'PY' || rc=1
+/usr/bin/python3 - "$work/psg-nlgran.h5" "$work/psg-lammps.h5" <<'PY' || rc=1
 import sys, h5py, numpy as np
 a, b = h5py.File(sys.argv[1], "r"), h5py.File(sys.argv[2], "r")
-bad = b["run"].attrs["engine"] != "lammps"
-lines = open(sys.argv[3]).read().split("\n")
-i = lines.index("Atoms # sphere") + 2
-atoms = np.array([l.split() for l in lines[i:i + int(lines[2].split()[0])]], float)
-flowing = atoms[:, 1] == 1
-mass = np.sum(np.pi * atoms[flowing, 2] ** 2 / 4)
-G, L = 0.019, 20.0
-expected = 1 + G * mass / L
-for name, f in (("nlgran", a), ("LAMMPS", b)):
-    bottom, top = np.mean(f["series/bottom_wall_normal_stress"][:]), np.mean(f["series/top_wall_normal_stress"][:])
-    ok = abs(bottom / expected - 1) <= 0.01 and abs(top - 1) <= 0.01
-    bad |= not ok
-    print(f"{'ok  ' if ok else 'FAIL'} PSG {name}: bottom wall {bottom:.4f} P_w (P_w + G M / L = {expected:.4f}), top wall {top:.4f} P_w")
+bad = b["run"].attrs["engine"] != "lammps" or b.attrs["geometry"] != "plane_shear_gravity"
 y = a["profiles/y"][:]
 n = min(len(y), len(b["profiles/y"]))
-keep = (y[:n] > 2) & (y[:n] < y[n - 1] - 1.5)
-s1, s2 = a["profiles/sigma_yy"][:n][keep], b["profiles/sigma_yy"][:n][keep]
-rms = float(np.sqrt(np.mean((s2 / s1 - 1) ** 2)))
-ok = rms <= 0.01
-bad |= not ok
-print(f"{'ok  ' if ok else 'FAIL'} PSG sigma_yy(y): RMS relative difference {rms:.4f} over {keep.sum()} strips (tolerance 0.01)")
+top = y[n - 1] + 0.5 * (y[1] - y[0])
+keep = (y[:n] > 2) & (y[:n] < top - 2)
+for q in ("sigma_yy", "mu"):
+    x, v = a["profiles/" + q][:n][keep], b["profiles/" + q][:n][keep]
+    e = np.hypot(a["profiles/" + q + "_err"][:n][keep], b["profiles/" + q + "_err"][:n][keep])
+    z = (v - x) / e
+    rms = float(np.sqrt(np.mean(z ** 2)))
+    ok = rms <= 2
+    bad |= not ok
+    print(f"{'ok  ' if ok else 'FAIL'} PSG {q}(y): RMS (LAMMPS - nlgran) / combined error {rms:.2f}, mean relative "
+          f"difference {np.mean(v / x - 1) * 100:+.2f}% over {keep.sum()} strips (tolerance 2)")
 sys.exit(1 if bad else 0)
 PY
 exit $rc

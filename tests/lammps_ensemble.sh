@@ -5,7 +5,8 @@
 # not resolve its profiles: between two nlgran seeds of the quick PSG the RMS of log10 I ratio is
 # 0.10-0.23 and of the quick PF 0.32-0.35 (the sub-yield creep and the plug). The ensembles compare
 # the engines' means against their seed-to-seed scatter.
-#   lammps_ensemble.sh NLGRAN SCENE SEEDS [OUT.json]     (env SET="--set KEY=VALUE ...": both engines)
+#   lammps_ensemble.sh NLGRAN SCENE SEEDS [OUT.json]
+#   (env SET="--set KEY=VALUE ...": for both engines; KEEP=DIR: keep the run files there)
 # Over the strips more than 2 d from the walls (the scores' margin), with se = the standard error
 # of the difference of the two means from each engine's seed scatter:
 #   asserted: I(y) within an RMS of log10(mean LAMMPS / mean nlgran) of 0.1, over the strips whose
@@ -29,6 +30,7 @@ for ((s = 1; s <= seeds; ++s)); do
     { echo "FAIL LAMMPS seed $s:"; tail -20 "$work/case/lammps.out"; exit 1; }
   "$nlgran" import-lammps "$work/case" -o "$work/lammps-$s.h5" -q || { echo "FAIL import-lammps seed $s"; exit 1; }
   rm -rf "$work/case"
+  [[ -n ${KEEP:-} ]] && mkdir -p "$KEEP" && cp "$work/nlgran-$s.h5" "$work/lammps-$s.h5" "$KEEP/"
   echo "     seed $s done ($(($(date +%s) - start)) s)"
 done
 /usr/bin/python3 - "$work" "$seeds" "$out" <<'PY'
