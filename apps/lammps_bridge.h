@@ -1,6 +1,6 @@
 #pragma once
-// The LAMMPS bridge. export_lammps writes a LAMMPS case of a scene (every geometry, the linear
-// law) that starts from nlgran's own compacted packing at the start of the drive; import_lammps
+// The LAMMPS bridge. export_lammps writes a LAMMPS case of a scene (every geometry, the linear and
+// the Hertz-Mindlin law) that starts from nlgran's own compacted packing at the start of the drive; import_lammps
 // replays the case's dumps through nlgran's own measurement (dem::Simulation::replay: the same
 // strips, stresses, MSD, series and results as a run) into a run file that predict, compare and
 // study accept (/run attribute engine = "lammps").
@@ -15,7 +15,8 @@
 // The contact law: pair granular hooke with damping tsuji (eta_n = alpha sqrt(m_eff k_n), the same
 // form as nlgran's linear law, so e is the same for every pair), alpha(e') = 2 zeta(e) where zeta(e)
 // is nlgran's clamped-dashpot ratio (limit_damping: no attraction), tangential linear_history with
-// k_t, mu_g and no tangential damping. PS: fix nph/sphere on y at P = 1 (nlgran: an affine servo
+// k_t, mu_g and no tangential damping; or hertz + tangential mindlin with nlgran's Hertz alpha.
+// Grains are disks (nve/sphere disc, set density/disc). PS: fix nph/sphere on y at P = 1 (nlgran: an affine servo
 // of the height) and fix deform xy erate I with remap v (Lees-Edwards). Walled flows: a fixed wall
 // is fix freeze, a pressure-controlled wall a fix rigid body free in y only, loaded by fix addforce
 // (P_w L over its grains); gravity or the PF drive is fix gravity on the flowing grains.
@@ -35,7 +36,8 @@ struct LammpsExport {
 };
 
 /// Pack and compact the scene with nlgran, start the drive, then write the case into `dir`
-/// (created). Refuses (InputError) the Hertz law and an inclined plane's start_angle.
+/// (created); from the scene's run.initial when it has one. Refuses (InputError) an inclined
+/// plane's start_angle.
 LammpsExport export_lammps(const Scene& scene, const std::string& dir, int threads);
 
 /// The e' whose Tsuji polynomial alpha(e') equals `alpha` (bisection on [0, 1]).

@@ -93,10 +93,9 @@ set_tests_properties(validation_inclined_plane PROPERTIES LABELS validation TIME
 
 # nlgran study: the tiny set (runs, reuse, resume, refusal, every claim and figure; ~40 s)
 add_test(NAME study_tiny COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study_tiny.sh $<TARGET_FILE:nlgran>)
-# tests that keep both cores busy (two threads, two jobs, mpirun -np 2) run alone: under -j2 a
-# two-thread OpenMP run sharing its cores with another process waits in spinning barriers
-# (measured: the quick PS on 2 threads, 5.1 s alone, 17.3 s beside one busy core)
-set_tests_properties(study_tiny PROPERTIES TIMEOUT 600 PROCESSORS 2)
+# (its two jobs run one thread each: it shares the cores without the spinning barriers of the
+# two-thread tests, which run alone: threads_independent, lammps_cross_check)
+set_tests_properties(study_tiny PROPERTIES TIMEOUT 600)
 # ... and scenes/study-quick (every geometry; ctest -L validation)
 add_test(NAME validation_study_quick
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/validation/study_quick.sh $<TARGET_FILE:nlgran> ${CMAKE_BINARY_DIR}/validation/study-quick)
@@ -130,6 +129,9 @@ add_test(NAME cli_configuration COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_configur
 # The same scene on 1 and 2 threads: profiles within their errors
 add_test(NAME threads_independent COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/threads_independent.sh $<TARGET_FILE:nlgran>
          ${PROJECT_SOURCE_DIR}/scenes ${CMAKE_CURRENT_SOURCE_DIR}/golden)
+# PROCESSORS 2: it runs alone under ctest -j2. A two-thread OpenMP run sharing its cores with
+# another process waits in spinning barriers (measured: the quick PS on 2 threads, 5.1 s alone,
+# 17.3 s beside one busy core); CI timed this test out at 300 s beside mpirun -np 2.
 set_tests_properties(threads_independent PROPERTIES TIMEOUT 300 PROCESSORS 2)
 
 # nlgran against LAMMPS through export-lammps / import-lammps (PS, I = 0.05; skipped without LAMMPS)
