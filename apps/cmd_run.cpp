@@ -103,13 +103,8 @@ int run_command(const RunOptions& o) {
       } catch (const InputError& e) {
         throw InputError(checkpoint + ": " + e.what());
       }
-    } else if (!scene.run.initial.empty()) {
-      const dem::Configuration initial = initial_configuration(scene);
-      try {
-        sim->start_from(initial);
-      } catch (const InputError& e) {
-        throw InputError(scene.source_path + ": run.initial: " + e.what());
-      }
+    } else {
+      start_from_initial(*sim, scene);
     }
     data = sim->run(show, hook);
     line.finish();

@@ -71,6 +71,16 @@ dem::Configuration initial_configuration(const Scene& scene) {
   }
 }
 
+void start_from_initial(dem::Simulation& sim, const Scene& scene) {
+  if (scene.run.initial.empty()) return;
+  const dem::Configuration initial = initial_configuration(scene);
+  try {
+    sim.start_from(initial);
+  } catch (const InputError& e) {
+    throw InputError(scene.source_path + ": run.initial: " + e.what());
+  }
+}
+
 std::string extended_xyz(const dem::Configuration& c, bool periodic_y) {
   const std::size_t n = c.size();
   double ylo = 0, yhi = c.height;

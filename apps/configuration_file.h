@@ -6,6 +6,7 @@
 
 #include "core/scene.h"
 #include "dem/configuration.h"
+#include "dem/simulation.h"
 
 namespace nlgran::apps {
 
@@ -17,6 +18,10 @@ dem::Configuration read_configuration(const std::string& path, long frame = -1);
 /// The configuration a scene starts from (run.initial, relative to the scene file's folder);
 /// InputError naming the scene and the key when it cannot be read.
 dem::Configuration initial_configuration(const Scene& scene);
+
+/// Start `sim` from the scene's run.initial when it has one (a no-op otherwise): read, then
+/// start_from; every refusal names the scene and the key.
+void start_from_initial(dem::Simulation& sim, const Scene& scene);
 
 /// Extended XYZ of a configuration: one frame, Lattice (L x the y extent), pbc, Time, and per grain
 /// type (0 flowing, 1 bottom wall, 2 top wall), radius, position, velocity and spin.

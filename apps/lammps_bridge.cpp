@@ -340,7 +340,7 @@ LammpsExport export_lammps(const Scene& scene, const std::string& dir, int threa
   std::unique_ptr<dem::Simulation> sim = dem::make_simulation(scene, threads);
   // nlgran's packing and compaction (or the scene's run.initial), and the start of the drive (the
   // affine profile, the wall's velocity): both engines start the warm-up from this state
-  if (!scene.run.initial.empty()) sim->start_from(initial_configuration(scene));
+  start_from_initial(*sim, scene);
   sim->drive_steps(0);
   const Configuration c = configuration_of(*sim, scene);
   const double dt = sim->counters().dt;

@@ -48,11 +48,8 @@ void FlowMeasurement::record_frame(double t, const StripGrid& grid, const Grains
   if (trajectory_diameter_.empty()) {  // the grains' sizes and kinds, once (they do not change)
     trajectory_diameter_.resize(n);
     trajectory_kind_.assign(n, 0);
-    double lo = 0, hi = 0;
-    bool walls = false;
-    for (std::size_t i = counted; i < n; ++i)
-      lo = walls ? std::min(lo, grains.y[i]) : grains.y[i], hi = walls ? std::max(hi, grains.y[i]) : grains.y[i],
-      walls = true;
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;  // the wall grains' extent in y
+    for (std::size_t i = counted; i < n; ++i) lo = std::min(lo, grains.y[i]), hi = std::max(hi, grains.y[i]);
     for (std::size_t i = 0; i < n; ++i) {
       trajectory_diameter_[grains.id[i]] = 2 * grains.radius[i];
       // wall grains: the bottom wall (or base) at or below the middle of the walls, the top above

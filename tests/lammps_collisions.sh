@@ -4,8 +4,8 @@
 # wall at an angle. The same configuration (run.initial) runs in nlgran and, through export-lammps
 # / lmp / import-lammps, in LAMMPS; the velocities and spins of the three grains after the impacts
 # (the trajectory frames of both run files) agree within 0.01 (d/t_i and 1/t_i, against impact
-# speeds of 0.5-1): the engines integrate the same law (what remains: LAMMPS's dashpot acts on
-# half-step velocities and its torque arm is the distance to the contact point, each under 1%).
+# speeds of 0.5-1): the engines integrate the same law. What remains (not separated here): LAMMPS's
+# dashpot acts on half-step velocities, and its torque arm is the distance to the contact point.
 # Measured: largest differences 0.0028 (vx), 0.0003 (vy), 0.0021 (spin). With sphere inertia
 # (2/5 m a^2, LAMMPS's nve/sphere without `disc`) instead of the disks' 1/2 m a^2 they are 0.053,
 # 0.036 and 0.10: the walled decks had that until this test found it.
