@@ -1,7 +1,9 @@
 // Benchmark: particle-steps per second of sheared PS (DESIGN / issue 2), and peak memory.
 //   bench_plane_shear --height 60 --threads 1 --steps 20000 --repeats 5
 // Prepares a PS packing (H = L = height, P_w/E = 1e-3, I = 0.01), shears it for a warm-up, then
-// times `repeats` blocks of `steps` steps and prints each block and the median.
+// times `repeats` blocks of `steps` steps and prints each block and the median. It also prints the
+// set-up a run pays before its drive: the loose packing alone (timed on its own, with the same
+// request and seed) and the packing + compaction of prepare().
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -9,11 +11,13 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <random>
 #include <string>
 #include <vector>
 
 #include "apps/openmp_wait_policy.h"
 #include "core/scene.h"
+#include "dem/packing.h"
 #include "dem/simulation.h"
 
 int main(int argc, char** argv) {
@@ -41,15 +45,34 @@ int main(int argc, char** argv) {
   scene.box.length = height;
   scene.drive.inertial_number = inertial;
   scene.grains.stiffness = 1000;
+  using clock = std::chrono::steady_clock;
+  auto seconds_since = [](clock::time_point t0) { return std::chrono::duration<double>(clock::now() - t0).count(); };
+  double packing_seconds = 0;
+  {
+    nlgran::dem::PackingRequest req;
+    req.length = scene.box.length, req.height = scene.box.height, req.periodic_y = true;
+    req.packing_fraction = scene.box.packing_fraction, req.polydispersity = scene.grains.polydispersity;
+    std::mt19937_64 rng(scene.seed);
+    nlgran::dem::Grains g;
+    const auto t0 = clock::now();
+    nlgran::dem::generate_loose_packing(req, rng, g);
+    packing_seconds = seconds_since(t0);
+  }
   const auto sim = nlgran::dem::make_simulation(scene, threads);
+  const auto t_prepare = clock::now();
+  sim->prepare();
+  const double prepare_seconds = seconds_since(t_prepare);
+  const auto rebuilds_compaction = sim->counters().rebuilds;
+  std::printf("set-up: packing %.3f s, packing + compaction %.3f s (%lld list builds)\n", packing_seconds,
+              prepare_seconds, static_cast<long long>(rebuilds_compaction));
   sim->drive_steps(warm);
   const auto grains = double(sim->counters().grains);
   std::vector<double> rates;
   const auto rebuilds0 = sim->counters().rebuilds;
   for (int r = 0; r < repeats; ++r) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const auto t0 = clock::now();
     sim->drive_steps(steps);
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double s = seconds_since(t0);
     rates.push_back(grains * double(steps) / s);
     std::printf("block %d: %.4g particle-steps/s (%.3f s)\n", r, rates.back(), s);
   }
