@@ -14,7 +14,7 @@
 namespace nlgran::apps {
 
 namespace {
-constexpr const char* kCheckpointFormat = "nlgran-checkpoint-4";  // 2: CRC-32 at the end; 3: transport sums; 4: one driver
+constexpr const char* kCheckpointFormat = "nlgran-checkpoint-5";  // 2: CRC-32 at the end; 3: transport sums; 4: one driver; 5: compact MSD snapshots
 
 std::uint32_t checksum(const char* data, std::size_t size) { return crc32_of(data, size); }
 }  // namespace

@@ -4,6 +4,10 @@
 // times `repeats` blocks of `steps` steps and prints each block and the median. It also prints the
 // set-up a run pays before its drive: the loose packing alone (timed on its own, with the same
 // request and seed) and the packing + compaction of prepare().
+// --tiles K: the compacted cell (not yet sheared: no Lees-Edwards offset) is copied K x K times
+// into a cell K times as long and as high (a periodic packing tiles into a periodic packing; the
+// affine profile of the big cell added), started there (start_from: no packing or compaction of
+// the big cell), warmed up and timed instead: K = 17 on H = 60 gives 1.04e6 grains.
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -17,6 +21,7 @@
 
 #include "apps/openmp_wait_policy.h"
 #include "core/scene.h"
+#include "dem/configuration.h"
 #include "dem/packing.h"
 #include "dem/simulation.h"
 
@@ -25,6 +30,7 @@ int main(int argc, char** argv) {
   double height = 60, inertial = 0.01;
   int threads = 1, repeats = 5;
   long steps = 20000, warm = 5000;
+  int tiles = 1;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string k = argv[i];
     const char* v = argv[i + 1];
@@ -34,6 +40,7 @@ int main(int argc, char** argv) {
     else if (k == "--repeats") repeats = std::atoi(v);
     else if (k == "--warmup-steps") warm = std::atol(v);
     else if (k == "--inertial-number") inertial = std::atof(v);
+    else if (k == "--tiles") tiles = std::atoi(v);
     else {
       std::fprintf(stderr, "unknown option %s\n", k.c_str());
       return 2;
@@ -58,13 +65,34 @@ int main(int argc, char** argv) {
     nlgran::dem::generate_loose_packing(req, rng, g);
     packing_seconds = seconds_since(t0);
   }
-  const auto sim = nlgran::dem::make_simulation(scene, threads);
+  auto sim = nlgran::dem::make_simulation(scene, threads);
   const auto t_prepare = clock::now();
   sim->prepare();
   const double prepare_seconds = seconds_since(t_prepare);
   const auto rebuilds_compaction = sim->counters().rebuilds;
   std::printf("set-up: packing %.3f s, packing + compaction %.3f s (%lld list builds)\n", packing_seconds,
               prepare_seconds, static_cast<long long>(rebuilds_compaction));
+  if (tiles > 1) {
+    const nlgran::dem::Grains& g = sim->grains();
+    const double L = scene.box.length, H = sim->extent(), rate = inertial;
+    nlgran::dem::Configuration c;
+    c.source = "the tiled bench cell";
+    c.length = L * tiles, c.height = H * tiles;
+    for (int a = 0; a < tiles; ++a)
+      for (int b = 0; b < tiles; ++b)
+        for (std::size_t i = 0; i < g.size(); ++i) {
+          const double y = g.y[i] + b * H;
+          c.x.push_back(g.x[i] + a * L), c.y.push_back(y);
+          c.vx.push_back(g.vx[i] + rate * (y - 0.5 * c.height));
+          c.vy.push_back(g.vy[i]), c.omega.push_back(g.omega[i]), c.diameter.push_back(2 * g.radius[i]);
+          c.kind.push_back(nlgran::dem::Configuration::flowing);
+        }
+    nlgran::Scene big = scene;
+    big.box.length = c.length, big.box.height = c.height;
+    sim = nlgran::dem::make_simulation(big, threads);
+    sim->start_from(c);
+    std::printf("tiled %d x %d: %zu grains\n", tiles, tiles, c.size());
+  }
   sim->drive_steps(warm);
   const auto grains = double(sim->counters().grains);
   std::vector<double> rates;
@@ -81,10 +109,10 @@ int main(int argc, char** argv) {
   getrusage(RUSAGE_SELF, &ru);
   const double peak_bytes = double(ru.ru_maxrss) * 1024.0;
   std::printf("grains %.0f threads %d median %.4g particle-steps/s  rebuild every %.0f steps  "
-              "peak memory %.1f MB (%.0f bytes/grain)  contacts/grain %.2f\n",
+              "peak memory %.1f MB (%.0f bytes/grain)  contacts/grain %.2f  dt %.6g t_i\n",
               grains, threads, rates[rates.size() / 2],
               double(steps) * repeats / std::max<double>(1, double(sim->counters().rebuilds - rebuilds0)),
               peak_bytes / 1e6, peak_bytes / grains,
-              2.0 * double(sim->counters().contacts) / grains);
+              2.0 * double(sim->counters().contacts) / grains, sim->counters().dt);
   return 0;
 }

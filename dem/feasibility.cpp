@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "dem/contact_law.h"
+#include "dem/msd_recorder.h"
 
 namespace nlgran::dem {
 
@@ -27,8 +28,9 @@ double physical_memory() {
 
 double estimated_run_bytes(const Scene& s) {
   const double n = expected_grain_count(s);
-  // MSD: each live origin keeps y and a strip per grain; at most all origins live at once
-  const double msd = 12.0 * n * double(s.measure.msd_origins);
+  // MSD: a reference y per grain, and each live origin a float y and a 16-bit strip per grain;
+  // at most all origins live at once (dem/msd_recorder.h)
+  const double msd = 8.0 * n + 6.0 * n * double(s.measure.msd_origins);
   double frames = 0;
   if (s.measure.trajectory_every > 0)
     frames = std::floor(s.run.duration / s.measure.trajectory_every) + 1;
@@ -91,6 +93,12 @@ void check_feasible(const Scene& s) {
       << " measure.msd_origins";
     if (s.measure.trajectory_every > 0) o << ", trajectory frames every measure.trajectory_every";
     o << "), more than 80% of this machine's " << have / 1e9 << " GB";
+    refuse(o.str());
+  }
+  const double strips = s.box.height / s.measure.bin_width;
+  if (strips > MsdRecorder::kMaxStrips) {
+    o << "box.height / measure.bin_width is " << strips << " strips, more than the " << MsdRecorder::kMaxStrips
+      << " the MSD can tell apart: widen measure.bin_width";
     refuse(o.str());
   }
 }

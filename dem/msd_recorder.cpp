@@ -4,10 +4,13 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 namespace nlgran::dem {
 
 MsdRecorder::MsdRecorder(const MsdSchedule& s, std::mt19937_64& rng) {
+  if (s.strips < 1 || s.strips > kMaxStrips)
+    throw std::invalid_argument("the MSD needs 1 to " + std::to_string(kMaxStrips) + " strips, not " + std::to_string(s.strips));
   strips_ = s.strips;
   groups_ = std::max(1, std::min(s.groups, s.origins));
   const double max_lag = s.max_lag > 0 ? s.max_lag : 0.5 * double(s.steps) * s.dt;
@@ -47,8 +50,17 @@ void MsdRecorder::process(std::int64_t step, const std::vector<double>& y_unwrap
     const Event e = events_[cursor_++];
     const std::size_t o = std::size_t(e.origin);
     if (e.lag < 0) {
-      snapshot_y_[o] = y_unwrapped;
-      snapshot_strip_[o] = strip;
+      if (reference_y_.empty()) reference_y_ = y_unwrapped;
+      if (reference_y_.size() != y_unwrapped.size() || strip.size() != y_unwrapped.size())
+        throw std::logic_error("MSD snapshot of another grain count");
+      auto& y0 = snapshot_y_[o];
+      auto& s0 = snapshot_strip_[o];
+      y0.resize(y_unwrapped.size());
+      s0.resize(y_unwrapped.size());
+      for (std::size_t i = 0; i < y0.size(); ++i) {
+        y0[i] = float(y_unwrapped[i] - reference_y_[i]);
+        s0[i] = std::int16_t(strip[i]);
+      }
       continue;
     }
     // origins are numbered in time order: contiguous groups come from separate stretches of the
@@ -58,7 +70,7 @@ void MsdRecorder::process(std::int64_t step, const std::vector<double>& y_unwrap
     const auto& s0 = snapshot_strip_[o];
     double bulk = 0;
     for (std::size_t i = 0; i < y0.size(); ++i) {
-      const double d = y_unwrapped[i] - y0[i];
+      const double d = (y_unwrapped[i] - reference_y_[i]) - double(y0[i]);
       const double d2 = d * d;
       bulk += d2;
       if (s0[i] >= 0) {
@@ -70,8 +82,8 @@ void MsdRecorder::process(std::int64_t step, const std::vector<double>& y_unwrap
     sum_[index(group, -1, e.lag)] += bulk;
     count_[index(group, -1, e.lag)] += std::int64_t(y0.size());
     if (--lags_left_[o] == 0) {
-      std::vector<double>().swap(snapshot_y_[o]);
-      std::vector<int>().swap(snapshot_strip_[o]);
+      std::vector<float>().swap(snapshot_y_[o]);
+      std::vector<std::int16_t>().swap(snapshot_strip_[o]);
     }
   }
 }

@@ -5,7 +5,14 @@
 // Only the positions at the M origins are stored (freed after the origin's last lag), never a
 // trajectory. Origins are dealt into `groups` groups so that the diffusivity fit can be repeated
 // per group for an error bar.
+// Storage: each grain's y at the first origin in double (8 B per grain), and per live origin the
+// grain's y relative to that reference in float and its strip in 16 bits (6 B per grain): at mid-
+// measurement all 100 origins are live, 608 B per grain instead of 1208 with double y and int
+// strips. The relative float keeps the displacement's error at |y0 - y_ref| 2^-24 (6e-7 d after a
+// wander of 10 d), so a creeping grain keeps its precision: in test_msd, grains 500 d from the
+// cell moving 1e-6 d in the smallest lag give the exact MSD to 1.7e-6 (relative).
 #include <cstdint>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -42,6 +49,15 @@ class MsdRecorder {
                const std::vector<int>& strip);
 
   const std::vector<double>& lag_times() const { return lag_time_; }
+  /// Bytes held now by the reference and the live origins' snapshots.
+  std::size_t snapshot_bytes() const {
+    std::size_t b = reference_y_.capacity() * sizeof(double);
+    for (std::size_t o = 0; o < snapshot_y_.size(); ++o)
+      b += snapshot_y_[o].capacity() * sizeof(float) + snapshot_strip_[o].capacity() * sizeof(std::int16_t);
+    return b;
+  }
+  /// The most strips the 16-bit snapshots can hold.
+  static constexpr int kMaxStrips = std::numeric_limits<std::int16_t>::max();
   int groups() const { return groups_; }
   int strips() const { return strips_; }
 
@@ -56,6 +72,7 @@ class MsdRecorder {
     require_state(strips_ == strips && groups_ >= 1 && groups_ <= 1000, "the MSD strip or group count is out of range");
     const std::size_t origins = lags_left_.size();
     require_state(snapshot_y_.size() == origins && snapshot_strip_.size() == origins, "MSD origins disagree");
+    require_state(reference_y_.empty() || reference_y_.size() == grains, "the MSD reference does not match the grains");
     require_state(lag_steps_.size() == lag_time_.size() && cursor_ <= events_.size(), "MSD lags or cursor out of range");
     for (const Event& e : events_)
       require_state(e.origin >= 0 && std::size_t(e.origin) < origins && e.lag >= -1 &&
@@ -64,7 +81,7 @@ class MsdRecorder {
     for (std::size_t o = 0; o < origins; ++o) {
       require_state(lags_left_[o] >= 0 && lags_left_[o] <= int(lag_time_.size()), "MSD lags left out of range");
       require_state(snapshot_y_[o].size() == snapshot_strip_[o].size() &&
-                        (snapshot_y_[o].empty() || snapshot_y_[o].size() == grains),
+                        (snapshot_y_[o].empty() || (snapshot_y_[o].size() == grains && reference_y_.size() == grains)),
                     "an MSD snapshot does not match the grains");
       for (int s : snapshot_strip_[o]) require_state(s >= -1 && s < strips_, "an MSD strip index out of range");
     }
@@ -76,7 +93,7 @@ class MsdRecorder {
   void state(A& a) {
     a.tag("msd");
     a.io(events_), a.io(cursor_), a.io(lag_time_), a.io(lag_steps_), a.io(strips_), a.io(groups_);
-    a.io(snapshot_y_), a.io(snapshot_strip_), a.io(lags_left_), a.io(sum_), a.io(count_);
+    a.io(reference_y_), a.io(snapshot_y_), a.io(snapshot_strip_), a.io(lags_left_), a.io(sum_), a.io(count_);
   }
 
  private:
@@ -95,8 +112,9 @@ class MsdRecorder {
   std::vector<double> lag_time_;
   std::vector<std::int64_t> lag_steps_;
   int strips_ = 1, groups_ = 1;
-  std::vector<std::vector<double>> snapshot_y_;
-  std::vector<std::vector<int>> snapshot_strip_;
+  std::vector<double> reference_y_;              ///< [grain]: y at the first origin
+  std::vector<std::vector<float>> snapshot_y_;   ///< [origin][grain]: y - reference_y_
+  std::vector<std::vector<std::int16_t>> snapshot_strip_;
   std::vector<int> lags_left_;
   std::vector<double> sum_;          ///< [group][strip+1][lag], strip+1 = 0 is the bulk
   std::vector<std::int64_t> count_;

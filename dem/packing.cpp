@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -9,24 +10,42 @@
 
 namespace nlgran::dem {
 
-void generate_loose_packing(const PackingRequest& req, std::mt19937_64& rng, Grains& grains) {
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  const double target_area = req.packing_fraction * req.length * req.height;
-  std::vector<double> diameters;
-  double area = 0;
-  while (area < target_area) {
-    const double d = 1.0 + req.polydispersity * (2 * unit(rng) - 1);
-    diameters.push_back(d);
-    area += units::disk_area(d);
-  }
-  const std::size_t n = diameters.size();
-  grains.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    grains.set_diameter(i, diameters[i]);
-    grains.x[i] = req.length * unit(rng);
-    grains.y[i] = req.y_min + req.height * unit(rng);
-  }
+namespace {
 
+/// Place the grains of `diameters` at random in the region, numbered in row-major order of 2 d
+/// cells so that neighbours are near in memory (the sweeps, and the engine until its first sort by
+/// cell, run over the pairs in index order).
+void place_at_random(const PackingRequest& req, const std::vector<double>& diameters, std::mt19937_64& rng,
+                     Grains& grains) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const std::size_t n = diameters.size();
+  std::vector<double> x0(n), y0(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    x0[i] = req.length * unit(rng);
+    y0[i] = req.y_min + req.height * unit(rng);
+  }
+  const auto columns = std::size_t(std::max(1.0, std::floor(req.length / 2.0)));
+  const auto rows = std::size_t(std::max(1.0, std::floor(req.height / 2.0)));
+  auto cell = [&](std::size_t i) {
+    const auto cx = std::min(columns - 1, std::size_t(x0[i] / req.length * double(columns)));
+    const auto cy = std::min(rows - 1, std::size_t((y0[i] - req.y_min) / req.height * double(rows)));
+    return cy * columns + cx;
+  };
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cell(a) < cell(b); });
+  grains.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    grains.set_diameter(k, diameters[order[k]]);
+    grains.x[k] = x0[order[k]];
+    grains.y[k] = y0[order[k]];
+  }
+}
+
+/// Grow the placed grains from half size to full size while pushing overlapping pairs apart;
+/// false when the grains jam first (no progress in kStuckSweeps sweeps, or 20000 sweeps).
+bool grow_without_overlaps(const PackingRequest& req, Grains& grains) {
+  const std::size_t n = grains.size();
   const BoxImages box{req.length, req.height, req.periodic_y, 0.0};
   std::vector<double> scaled(n), shift_x(n), shift_y(n);
   NeighborList list;
@@ -34,10 +53,22 @@ void generate_loose_packing(const PackingRequest& req, std::mt19937_64& rng, Gra
   // growth then); it is rebuilt when grains could have closed that margin: twice the largest
   // displacement since the build plus the pair's growth, 2 a_max (growth - growth at the build).
   constexpr double kSkin = 0.3;
+  // Each sweep moves every grain by kRelaxation times the sum of its pairs' half overlaps (over-
+  // relaxed Jacobi); the grains grow by 2% once no overlap exceeds kGrowthGate. Measured (4 seeds
+  // each): (0.6, 1e-3), the earlier values, packed none of the 30 x 30 d boxes at 0.83 within the
+  // 20000 sweeps, nor walled 40 x 20 d at 0.82; (1.6, 1e-2) packed all of them, and 80 x 80 d at
+  // 0.80 in 0.92 s. Neither packs 30 x 30 d at 0.84; 1.8 packed half of those but is nearer the
+  // relaxation's instability (2 for an isolated pair).
+  constexpr double kRelaxation = 1.6, kGrowthGate = 1e-2;
+  // A jammed placement: neither growth nor a halving of the largest overlap in this many sweeps
+  // (a packing that succeeds halves it every few hundred sweeps at most).
+  constexpr int kStuckSweeps = 4000;
   double a_max = 0;
   for (double a : grains.radius) a_max = std::max(a_max, a);
   std::vector<double> moved_x(n, 0.0), moved_y(n, 0.0);
   double growth = 0.5, growth_at_build = 0, max_moved2 = 0;
+  double worst_at_progress = std::numeric_limits<double>::infinity();
+  int progress_sweep = 0;
   bool built = false;
   for (int sweep = 0; sweep < 20000; ++sweep) {
     if (req.stop && req.stop()) throw RunStopped("stopped while packing the grains");
@@ -71,8 +102,8 @@ void generate_loose_packing(const PackingRequest& req, std::mt19937_64& rng, Gra
     }
     for (std::size_t i = 0; i < n; ++i) {
       const double y_before = grains.y[i];
-      grains.x[i] += 0.6 * shift_x[i];
-      grains.y[i] += 0.6 * shift_y[i];
+      grains.x[i] += kRelaxation * shift_x[i];
+      grains.y[i] += kRelaxation * shift_y[i];
       grains.x[i] -= req.length * std::floor(grains.x[i] / req.length);
       if (req.periodic_y) {
         grains.y[i] = req.y_min + std::fmod(std::fmod(grains.y[i] - req.y_min, req.height) + req.height, req.height);
@@ -81,12 +112,41 @@ void generate_loose_packing(const PackingRequest& req, std::mt19937_64& rng, Gra
         grains.y[i] = std::clamp(grains.y[i], req.y_min + a, req.y_min + req.height - a);
       }
       // the displacement of this sweep (a periodic wrap is none; a clamp at a wall is)
-      moved_x[i] += 0.6 * shift_x[i];
-      moved_y[i] += req.periodic_y ? 0.6 * shift_y[i] : grains.y[i] - y_before;
+      moved_x[i] += kRelaxation * shift_x[i];
+      moved_y[i] += req.periodic_y ? kRelaxation * shift_y[i] : grains.y[i] - y_before;
       max_moved2 = std::max(max_moved2, moved_x[i] * moved_x[i] + moved_y[i] * moved_y[i]);
     }
-    if (growth >= 1.0 && worst <= 0) return;
-    if (worst < 1e-3) growth = std::min(1.0, growth + 0.02);
+    if (growth >= 1.0 && worst <= 0) return true;
+    if (worst < kGrowthGate && growth < 1.0) {
+      growth = std::min(1.0, growth + 0.02);
+      worst_at_progress = std::numeric_limits<double>::infinity(), progress_sweep = sweep;
+    } else if (worst < 0.5 * worst_at_progress) {
+      worst_at_progress = worst, progress_sweep = sweep;
+    } else if (sweep - progress_sweep > kStuckSweeps) {
+      return false;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+void generate_loose_packing(const PackingRequest& req, std::mt19937_64& rng, Grains& grains) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double target_area = req.packing_fraction * req.length * req.height;
+  std::vector<double> diameters;
+  double area = 0;
+  while (area < target_area) {
+    const double d = 1.0 + req.polydispersity * (2 * unit(rng) - 1);
+    diameters.push_back(d);
+    area += units::disk_area(d);
+  }
+  // A placement that jams is drawn again: in walled boxes of 10 x 8 d at 0.80, 3 in 10 placements
+  // jam (measured, 10 seeds), so five attempts fail about once in 400.
+  constexpr int kAttempts = 5;
+  for (int attempt = 0; attempt < kAttempts; ++attempt) {
+    place_at_random(req, diameters, rng, grains);
+    if (grow_without_overlaps(req, grains)) return;
   }
   std::ostringstream o;
   o << "no loose packing without overlaps at box.packing_fraction = " << req.packing_fraction << " in a box of "

@@ -1,7 +1,8 @@
 #pragma once
 // A loose random packing without overlaps: diameters uniform in [(1-p)d, (1+p)d] until the grain
 // area reaches `packing_fraction` L H, positions random, then overlaps removed by growing the
-// grains from half size while pushing overlapping pairs apart (a few hundred sweeps at 0.80).
+// grains from half size while pushing overlapping pairs apart (1200-2600 sweeps at 0.80 for 400 to 58 000 grains);
+// a placement that jams is drawn again (up to five times).
 #include <cstdint>
 #include <functional>
 #include <random>

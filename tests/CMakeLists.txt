@@ -117,7 +117,8 @@ add_test(NAME cli_set COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_set.sh $<TARGET_FI
 # Self-describing files: units, descriptions, dimension scales, UTF-8 strings, integer counts;
 # version-1 run files still read
 add_test(NAME file_formats COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/file_formats.sh $<TARGET_FILE:nlgran>
-         ${CMAKE_CURRENT_SOURCE_DIR}/golden ${PROJECT_SOURCE_DIR}/scenes ${CMAKE_CURRENT_SOURCE_DIR}/data/run-v1-ps.h5)
+         ${CMAKE_CURRENT_SOURCE_DIR}/golden ${PROJECT_SOURCE_DIR}/scenes ${CMAKE_CURRENT_SOURCE_DIR}/data/run-v1-ps.h5
+         ${CMAKE_CURRENT_SOURCE_DIR}/data/run-v2-ps.h5)
 
 # nlgran scene --template: every geometry's template runs, and its printed defaults are the defaults
 add_test(NAME cli_scene_template COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_scene_template.sh $<TARGET_FILE:nlgran>)

@@ -190,8 +190,8 @@ scene_with() {  # file, sed expression applied to ps.toml
   sed "$2" "$work/ps.toml" >"$work/$1.toml"
 }
 out=$work/x.h5
-scene_with small 's/^height = .*/height = 5.0/; s/^length = .*/length = 5.0/'
-refused box_5x5 "box.packing_fraction" run "$work/small.toml" -o "$out" --quiet
+# (a 5 x 5 d box was refused here while its packing jammed; a jammed placement is now drawn
+# again and it packs: the refusal of a packing that cannot be made is packing_084's)
 scene_with dense 's/^\[box\]/[box]\npacking_fraction = 0.84/'
 refused packing_084 "box.packing_fraction = 0.84" run "$work/dense.toml" -o "$out" --quiet
 scene_with loose 's/^\[box\]/[box]\npacking_fraction = 0.1/'
@@ -202,6 +202,8 @@ scene_with dt 's/^\[run\]/[run]\ndt_fraction = 1e-300/'
 refused dt_overflow "run.dt_fraction" run "$work/dt.toml" -o "$out" --quiet
 scene_with huge 's/^height = .*/height = 1e5/; s/^length = .*/length = 1e5/'
 refused huge_box "box.length" run "$work/huge.toml" -o "$out" --quiet
+scene_with strips 's/^height = .*/height = 2000.0/; s/^\[measure\]/[measure]\nbin_width = 0.05/'
+refused too_many_strips "measure.bin_width" run "$work/strips.toml" -o "$out" --quiet
 
 # --- fit-local and command-line limits
 $py - "$work" "$here" <<'PY'

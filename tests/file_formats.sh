@@ -5,15 +5,16 @@
 # are tied to their coordinates by dimension scales; strings are UTF-8 (h5py gives str); counts and
 # flags are integers; the root has the provenance (version, commit, command, date, threads, units).
 # A version-1 run file (nlgran 0.1) is still read: predict from it equals predict from the
-# version-2 file of the same run.
+# version-2 file of the same run (tests/data/run-v2-ps.h5: the golden PS before the packing of 0.2.1
+# changed the runs).
 set -u
-nlgran=$1 golden=$2 scenes=$3 v1=$4
+nlgran=$1 golden=$2 scenes=$3 v1=$4 v2=$5
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 psg=$scenes/quick/psg-H20.toml ps=$scenes/quick/ps-H20-I0.05.toml
 "$nlgran" predict "$psg" --from "$golden/psg-H20.h5" -o "$work/p.h5" -q --transient 20 --convergence --models local,ngf,ngf-dynamic,scaling,gradient ||
   { echo "FAIL predict"; exit 1; }
-"$nlgran" predict "$ps" --from "$golden/ps-H20-I0.05.h5" -o "$work/ps2.h5" -q --models local,scaling || exit 1
+"$nlgran" predict "$ps" --from "$v2" -o "$work/ps2.h5" -q --models local,scaling || exit 1
 "$nlgran" predict "$ps" --from "$v1" -o "$work/ps1.h5" -q --models local,scaling ||
   { echo "FAIL predict from a version-1 run file"; exit 1; }
 /usr/bin/python3 - "$work" "$golden" <<'PY'

@@ -139,13 +139,13 @@ TEST_CASE("an oblique sliding contact obeys the Coulomb cap", "[contact]") {
 
 namespace {
 /// Elastic frictionless gas: relative energy drift after a fixed time.
-double energy_drift(const char* law, double dt_fraction) {
+double energy_drift(const char* law, double dt_fraction, std::uint64_t seed) {
   GrainParams m;
   m.contact = law;
   m.restitution = 1.0;
   m.friction = 0.0;
   m.stiffness = 1000;
-  auto eng = make_engine(nlgran::test::random_gas(7, 12, 0.6, 0.3, false), m, dt_fraction, 12);
+  auto eng = make_engine(nlgran::test::random_gas(seed, 12, 0.6, 0.3, false), m, dt_fraction, 12);
   const double e0 = eng.kinetic_energy();
   const double t_end = 4.0;
   const int steps = int(std::lround(t_end / eng.dt));
@@ -169,8 +169,17 @@ double energy_drift(const char* law, double dt_fraction) {
 }  // namespace
 
 TEST_CASE("energy is conserved at e = 1 and mu_g = 0 to second order in dt", "[contact][integrator]") {
+  // The largest energy error of one gas is averaged over 8 gases (seeds 5-12): for the linear law
+  // one gas's order scatters from 0.84 to 3.05 between seeds (measured), as the force's derivative
+  // jumps at contact and a collision's error depends on where in a step it begins; the Hertz
+  // law's orders are 1.81-2.15. The mean over the gases is the second-order measurement.
+  auto mean_drift = [](const char* law, double dt_fraction) {
+    double sum = 0;
+    for (std::uint64_t seed = 5; seed <= 12; ++seed) sum += energy_drift(law, dt_fraction, seed) / 8;
+    return sum;
+  };
   for (const char* law : kLaws) {
-    const double e1 = energy_drift(law, 0.04), e2 = energy_drift(law, 0.02), e3 = energy_drift(law, 0.01);
+    const double e1 = mean_drift(law, 0.04), e2 = mean_drift(law, 0.02), e3 = mean_drift(law, 0.01);
     const double order1 = std::log2(e1 / e2), order2 = std::log2(e2 / e3);
     INFO(law << ": max relative energy error " << e1 << " " << e2 << " " << e3 << "; orders " << order1 << " "
              << order2);

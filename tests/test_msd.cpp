@@ -127,3 +127,40 @@ TEST_CASE("caged then diffusive motion is flagged as caged and gives D", "[msd]"
   CHECK(fit.diffusive);
   CHECK(fit.value == Approx(D).epsilon(0.05));
 }
+
+TEST_CASE("the compact snapshots keep the MSD of slow grains far from the cell", "[msd]") {
+  // Creeping grains 500-520 d from y = 0 (an unwrapped PS frame after a long wander) moving at
+  // constant velocities v_i of order 1e-4 d/t_i: at every lag t the MSD is <v^2> t^2 exactly,
+  // whatever the origins; the smallest lag, 0.01 t_i, is a displacement of ~1e-6 d. Storing y at
+  // the origin as a float of its own (without the double reference) misses it by orders of magnitude.
+  const int grains = 400;
+  const double dt = 0.01;
+  const std::int64_t steps = 20000;
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> normal(0, 1e-4);
+  std::uniform_real_distribution<double> offset(500, 520);
+  std::vector<double> v(grains), y0(grains);
+  double mean_v2 = 0;
+  for (int i = 0; i < grains; ++i) v[i] = normal(rng), y0[i] = offset(rng), mean_v2 += v[i] * v[i] / grains;
+  MsdSchedule s;
+  s.origins = 50, s.lags = 30, s.steps = steps, s.dt = dt, s.min_lag = dt, s.strips = 2;
+  std::mt19937_64 pick(3);
+  MsdRecorder rec(s, pick);
+  std::vector<double> y(grains);
+  std::vector<int> strip(grains);
+  for (int i = 0; i < grains; ++i) strip[i] = i % 2;
+  for (std::int64_t k = 0; k <= steps; ++k) {
+    if (rec.next_step() != k) continue;
+    for (int i = 0; i < grains; ++i) y[i] = y0[i] + v[i] * double(k) * dt;
+    rec.process(k, y, strip);
+  }
+  const nlgran::MsdTable t = rec.table();
+  double worst = 0;
+  for (std::size_t k = 0; k < t.t.size(); ++k) {
+    const double exact = mean_v2 * t.t[k] * t.t[k];
+    worst = std::max(worst, std::fabs(t.bulk_value[k] / exact - 1));
+  }
+  INFO("largest relative error of the MSD " << worst << " (smallest lag " << t.t[0] << ")");
+  CHECK(worst < 1e-5);  // measured 1.7e-6: the float rounding of y0 - y_ref, averaged over grains and origins
+  CHECK(rec.snapshot_bytes() <= std::size_t(grains) * sizeof(double) + 16);  // all origins done: only the reference
+}

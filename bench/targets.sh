@@ -1,0 +1,102 @@
+#!/usr/bin/env bash
+# Every speed and memory target of the DEM and the continuum side, measured in one command, each
+# with the number reached and whether it is met (docs/performance.md has the last results):
+#   bash bench/targets.sh [BUILD_DIR] [REPEATS]      (about 45 minutes on 2 idle cores; LAMMPS needed)
+#  1. nlgran per core against LAMMPS at 3.6k and 57.8k grains (bench/lammps/speed_ratio.sh): >= 4x
+#  2. the cost per grain-step at 1.04e6 grains (17 x 17 tiles of a compacted 3.6k cell) within 20% of 3.6k
+#  3. engine memory <= 400 B per grain (peak resident memory of the bench at 1.04e6 grains)
+#  4. MSD recording <= 400 B per grain at 100 origins (bench_msd at 57.8k grains)
+#  5. two threads on whole runs (the command's wall time, medians of REPEATS): PS of 3.6k grains over
+#     200 t_i >= 1.85x; PSG and PF of about 1200 grains over 400 t_i >= 1.7x
+#  6. packing + compaction of 57.8k grains under 10% of a 100 t_i run (one thread)
+#  7. `nlgran predict`, steady ngf on 1000 cells in a fresh process <= 30 us (bench/predict_first_solve.sh)
+# Run it on an otherwise idle machine: a second job on the cores halves the two-thread numbers.
+set -eu
+build=$(realpath "${1:-build}") repeats=${2:-3}
+here=$(cd "$(dirname "$0")" && pwd)
+bench=$build/bench/bench_plane_shear nlgran=$build/nlgran
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+verdict() { /usr/bin/python3 -c "import sys; v, t, ge = float(sys.argv[1]), float(sys.argv[2]), sys.argv[3] == 'ge'; print('met' if (v >= t if ge else v <= t) else 'NOT met')" "$@"; }
+
+echo "== 1. per core against LAMMPS (target >= 4)"
+bash "$here/lammps/speed_ratio.sh" "$bench" 5000 | tee "$work/ratio.txt"
+while read -r line; do
+  r=$(echo "$line" | sed -E 's/.*ratio ([0-9.]+).*/\1/')
+  echo "   $(echo "$line" | awk '{print $2}') grains: ratio $r -> $(verdict "$r" 4 ge)"
+done < <(grep "ratio" "$work/ratio.txt")
+
+echo "== 2./3. cost per grain-step at 1.04e6 grains against 3.6k, engine memory (one thread)"
+small=$("$bench" --height 60 --threads 1 --steps 5000 --repeats 5 | tail -1)
+big=$("$bench" --height 60 --tiles 17 --threads 1 --steps 300 --repeats 3 --warmup-steps 300 | tail -1)
+echo "   $small"
+echo "   $big"
+rate() { echo "$1" | sed -E 's/.*median ([0-9.e+]+) particle-steps.*/\1/'; }
+bytes() { echo "$1" | sed -E 's/.*MB \(([0-9]+) bytes\/grain.*/\1/'; }
+cost=$(/usr/bin/python3 -c "print(f'{$(rate "$small") / $(rate "$big"):.2f}')")
+echo "   cost per grain-step at 1.04e6 / at 3.6k: $cost (target <= 1.2) -> $(verdict "$cost" 1.2 le)"
+echo "   engine memory at 1.04e6 grains: $(bytes "$big") B per grain (target <= 400) -> $(verdict "$(bytes "$big")" 400 le)"
+
+echo "== 4. MSD recording at 100 origins (57.8k grains, a 100 t_i measurement)"
+msd=$("$build/bench/bench_msd" --grains 57845 --steps 77640 --origins 100)
+echo "   $msd"
+m=$(echo "$msd" | sed -E 's/.*MB \(([0-9]+) bytes\/grain.*/\1/')
+echo "   $m B per grain (target <= 400) -> $(verdict "$m" 400 le)"
+
+echo "== 5. two threads on whole runs (wall time of nlgran run, median of $repeats)"
+cat > "$work/ps.toml" <<'EOF'
+geometry = "plane_shear"
+name = "ps-H60-I0.01"
+seed = 1
+[grains]
+stiffness = 1000.0
+[box]
+height = 60.0
+length = 60.0
+[drive]
+inertial_number = 0.01
+[run]
+warmup = 20.0
+duration = 180.0
+EOF
+whole_run() {  # whole_run LABEL TARGET SCENE [--set ...]
+  /usr/bin/python3 - "$nlgran" "$work/w.h5" "$repeats" "$@" <<'PY'
+import statistics, subprocess, sys, time, h5py
+nlgran, out, repeats, label, target, args = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4], float(sys.argv[5]), sys.argv[6:]
+t = {1: [], 2: []}
+for _ in range(repeats):
+    for th in (1, 2):
+        t0 = time.monotonic()
+        subprocess.run([nlgran, "run", *args, "-o", out, "--threads", str(th), "-q"], check=True, stderr=subprocess.DEVNULL)
+        t[th].append(time.monotonic() - t0)
+a, b = statistics.median(t[1]), statistics.median(t[2])
+grains = h5py.File(out, "r")["run"].attrs["grains"]
+print(f"   {label:34s} {grains:5d} grains: 1 thread {a:6.1f} s, 2 threads {b:6.1f} s: {a / b:.2f}x "
+      f"(target >= {target:g}) -> {'met' if a / b >= target else 'NOT met'}")
+PY
+}
+whole_run "PS H = L = 60, I = 0.01, 200 t_i" 1.85 "$work/ps.toml"
+whole_run "PSG H = L = 30, 400 t_i" 1.7 "$here/../scenes/study-quick/psg-H30-v0.316.toml" \
+  --set box.length=30 --set run.warmup=50 --set run.duration=350
+whole_run "PF H = L = 30, 400 t_i" 1.7 "$here/../scenes/study-quick/pf-H30-G0.048.toml" \
+  --set box.length=30 --set run.warmup=50 --set run.duration=350
+
+echo "== 6. packing + compaction of 57.8k grains against a 100 t_i run (one thread)"
+out=$("$bench" --height 240 --threads 1 --steps 2000 --repeats 3 --warmup-steps 1000)
+echo "$out" | grep -E "set-up|median" | sed 's/^/   /'
+/usr/bin/python3 - "$out" <<'PY'
+import re, sys
+t = sys.argv[1]
+setup = float(re.search(r"packing \+ compaction ([0-9.]+) s", t).group(1))
+m = re.search(r"grains ([0-9]+) .*median ([0-9.e+]+) particle-steps.*dt ([0-9.e+-]+) t_i", t)
+n, rate, dt = float(m.group(1)), float(m.group(2)), float(m.group(3))
+run = 100 / dt * n / rate
+share = setup / (setup + run)
+print(f"   set-up {setup:.1f} s, 100 t_i of shear {run:.1f} s: {100 * share:.1f}% of the run (target < 10%) -> "
+      f"{'met' if share < 0.1 else 'NOT met'}")
+PY
+
+echo "== 7. predict in a fresh process (target <= 30 us)"
+bash "$here/predict_first_solve.sh" "$nlgran" 15 | tee "$work/predict.txt" | sed 's/^/   /'
+ngf=$(grep "predict ngf" "$work/predict.txt" | sed -E 's/.*median +([0-9.]+) us.*/\1/')
+echo "   ngf $ngf us -> $(verdict "$ngf" 30 le)"
