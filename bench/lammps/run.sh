@@ -7,7 +7,7 @@
 # clamped dashpot's ratio for e = 0.5); nlgran keeps e = 0.5 for every pair (eta ~ sqrt(m_eff)).
 # Usage: bash bench/lammps/run.sh I WARMUP_STEPS MEASURE_STEPS   (dt = 0.001288 t_i)
 # Prints mu = |sigma_xy| / sigma_yy (virial + kinetic about the deforming frame), I and the
-# particle-steps/s of the measurement loop.
+# particle-steps/s of the measurement loop. Every speed and memory target with its ratio: bench/targets.sh.
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
 I=${1:-0.05}; warm=${2:-31056}; meas=${3:-155280}
