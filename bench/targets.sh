@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Every speed and memory target of the DEM and the continuum side, measured in one command, each
 # with the number reached and whether it is met (docs/performance.md has the last results):
-#   bash bench/targets.sh [BUILD_DIR] [REPEATS]      (about 45 minutes on 2 idle cores; LAMMPS needed)
+#   bash bench/targets.sh [BUILD_DIR] [REPEATS]      (19 minutes on this 2-core VM, idle; LAMMPS needed)
 #  1. nlgran per core against LAMMPS at 3.6k and 57.8k grains (bench/lammps/speed_ratio.sh): >= 4x
 #  2. the cost per grain-step at 1.04e6 grains (17 x 17 tiles of a compacted 3.6k cell) within 20% of 3.6k
 #  3. engine memory <= 400 B per grain (peak resident memory of the bench at 1.04e6 grains)
@@ -44,21 +44,7 @@ m=$(echo "$msd" | sed -E 's/.*MB \(([0-9]+) bytes\/grain.*/\1/')
 echo "   $m B per grain (target <= 400) -> $(verdict "$m" 400 le)"
 
 echo "== 5. two threads on whole runs (wall time of nlgran run, median of $repeats)"
-cat > "$work/ps.toml" <<'EOF'
-geometry = "plane_shear"
-name = "ps-H60-I0.01"
-seed = 1
-[grains]
-stiffness = 1000.0
-[box]
-height = 60.0
-length = 60.0
-[drive]
-inertial_number = 0.01
-[run]
-warmup = 20.0
-duration = 180.0
-EOF
+"$nlgran" scene --template PS > "$work/ps.toml"  # its defaults: stiffness 1000, seed 1
 whole_run() {  # whole_run LABEL TARGET SCENE [--set ...]
   /usr/bin/python3 - "$nlgran" "$work/w.h5" "$repeats" "$@" <<'PY'
 import statistics, subprocess, sys, time, h5py
@@ -75,7 +61,8 @@ print(f"   {label:34s} {grains:5d} grains: 1 thread {a:6.1f} s, 2 threads {b:6.1
       f"(target >= {target:g}) -> {'met' if a / b >= target else 'NOT met'}")
 PY
 }
-whole_run "PS H = L = 60, I = 0.01, 200 t_i" 1.85 "$work/ps.toml"
+whole_run "PS H = L = 60, I = 0.01, 200 t_i" 1.85 "$work/ps.toml" --set box.height=60 --set box.length=60 \
+  --set drive.inertial_number=0.01 --set run.warmup=20 --set run.duration=180
 whole_run "PSG H = L = 30, 400 t_i" 1.7 "$here/../scenes/study-quick/psg-H30-v0.316.toml" \
   --set box.length=30 --set run.warmup=50 --set run.duration=350
 whole_run "PF H = L = 30, 400 t_i" 1.7 "$here/../scenes/study-quick/pf-H30-G0.048.toml" \

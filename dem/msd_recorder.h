@@ -7,8 +7,8 @@
 // per group for an error bar.
 // Storage: each grain's y at the first origin in double (8 B per grain), and per live origin the
 // grain's y relative to that reference in float and its strip in 16 bits (6 B per grain): at mid-
-// measurement all 100 origins are live, 608 B per grain instead of 1208 with double y and int
-// strips. The relative float keeps the displacement's error at |y0 - y_ref| 2^-24 (6e-7 d after a
+// measurement all 100 origins are live, 608 B per grain (bench_msd) instead of 1200 with double y
+// and int strips. The relative float keeps the displacement's error at |y0 - y_ref| 2^-24 (6e-7 d after a
 // wander of 10 d), so a creeping grain keeps its precision: in test_msd, grains 500 d from the
 // cell moving 1e-6 d in the smallest lag give the exact MSD to 1.7e-6 (relative).
 #include <cstdint>

@@ -26,14 +26,13 @@ void place_at_random(const PackingRequest& req, const std::vector<double>& diame
   }
   const auto columns = std::size_t(std::max(1.0, std::floor(req.length / 2.0)));
   const auto rows = std::size_t(std::max(1.0, std::floor(req.height / 2.0)));
-  auto cell = [&](std::size_t i) {
+  std::vector<std::size_t> cell(n), order(n);
+  for (std::size_t i = 0; i < n; ++i) {
     const auto cx = std::min(columns - 1, std::size_t(x0[i] / req.length * double(columns)));
     const auto cy = std::min(rows - 1, std::size_t((y0[i] - req.y_min) / req.height * double(rows)));
-    return cy * columns + cx;
-  };
-  std::vector<std::size_t> order(n);
-  for (std::size_t i = 0; i < n; ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cell(a) < cell(b); });
+    cell[i] = cy * columns + cx, order[i] = i;
+  }
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cell[a] < cell[b]; });
   grains.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
     grains.set_diameter(k, diameters[order[k]]);
@@ -61,7 +60,7 @@ bool grow_without_overlaps(const PackingRequest& req, Grains& grains) {
   // relaxation's instability (2 for an isolated pair).
   constexpr double kRelaxation = 1.6, kGrowthGate = 1e-2;
   // A jammed placement: neither growth nor a halving of the largest overlap in this many sweeps
-  // (a packing that succeeds halves it every few hundred sweeps at most).
+  // (with the earlier relaxation 0.6, 3.6k grains at full size halved it every ~550 sweeps).
   constexpr int kStuckSweeps = 4000;
   double a_max = 0;
   for (double a : grains.radius) a_max = std::max(a_max, a);
@@ -112,6 +111,8 @@ bool grow_without_overlaps(const PackingRequest& req, Grains& grains) {
         grains.y[i] = std::clamp(grains.y[i], req.y_min + a, req.y_min + req.height - a);
       }
       // the displacement of this sweep (a periodic wrap is none; a clamp at a wall is)
+      // (the products are written out twice on purpose: sharing one changed the golden runs' last
+      // bits, the compiler fusing each product into its sum)
       moved_x[i] += kRelaxation * shift_x[i];
       moved_y[i] += req.periodic_y ? kRelaxation * shift_y[i] : grains.y[i] - y_before;
       max_moved2 = std::max(max_moved2, moved_x[i] * moved_x[i] + moved_y[i] * moved_y[i]);

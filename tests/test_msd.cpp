@@ -132,7 +132,8 @@ TEST_CASE("the compact snapshots keep the MSD of slow grains far from the cell",
   // Creeping grains 500-520 d from y = 0 (an unwrapped PS frame after a long wander) moving at
   // constant velocities v_i of order 1e-4 d/t_i: at every lag t the MSD is <v^2> t^2 exactly,
   // whatever the origins; the smallest lag, 0.01 t_i, is a displacement of ~1e-6 d. Storing y at
-  // the origin as a float of its own (without the double reference) misses it by orders of magnitude.
+  // the origin as a float of its own (without the double reference) gives 175 times the MSD at that
+  // lag and 2.7 times at 0.1 t_i (a numpy replica of this case, 50 origins).
   const int grains = 400;
   const double dt = 0.01;
   const std::int64_t steps = 20000;
