@@ -13,9 +13,11 @@
 // the end of the arrays when grains are sorted, get no body force, count in no kinetic sum, and
 // pairs of two immobile grains are not listed.
 // Threads: two parallel regions per step (drift; forces + kick), the list rebuild between them
-// parallel on its own. The list rows are split evenly by pairs; thread 0 sums
-// forces into the grains' arrays, every other thread into its own buffer, reduced in a fixed
-// order, so a run is reproducible for a given seed and thread count.
+// parallel on its own. The list rows are split evenly by pairs, and each thread owns the grains
+// of its rows in every pass (kicks, drift, the reduction), so that a grain's data stays in one
+// core's cache. Thread 0 sums forces into the grains' arrays, every other thread into its own
+// buffer over the grains its rows reach (the half list reaches only later grains), reduced in a
+// fixed order, so a run is reproducible for a given seed and thread count.
 //
 // Verlet-list rebuild: each grain accumulates its displacement relative to the streaming field
 // u = shear_rate (y - H/2) e_x of the boundary (non-affine displacement; a crossing grain keeps it
@@ -109,6 +111,7 @@ class Engine {
     a.io(contacts), a.io(max_overlap), a.io(rebuilds);
     a.io(vx_end_), a.io(vy_end_), a.io(row_bounds_), a.io(displacement_x_), a.io(displacement_y_);
     a.io(max_displacement2_), a.io(time_since_build_), a.io(height_at_build_), a.io(a_max_);
+    reach_.clear();  // derived again by the next step (after check_state)
   }
 
   /// After loading a checkpoint: grains, list and buffers consistent; the thread count's row split.
@@ -122,6 +125,7 @@ class Engine {
     require_state(row_bounds_.size() == std::size_t(threads_) + 1, "the row split does not match the thread count");
     for (std::size_t t = 0; t < row_bounds_.size(); ++t)
       require_state(row_bounds_[t] <= n && (t == 0 || row_bounds_[t - 1] <= row_bounds_[t]), "the row split is out of range");
+    require_state(row_bounds_.front() == 0 && row_bounds_.back() == n, "the row split does not cover the grains");
     require_state(dt > 0 && std::isfinite(dt) && skin > 0 && std::isfinite(skin), "dt or skin out of range");
   }
 
@@ -157,6 +161,7 @@ class Engine {
     list.immobile_begin = mobile();
     list.build(grains.x, grains.y, grains.radius, box.images(), skin, order, threads_);
     row_bounds_ = list.balanced_rows(threads_);
+    find_reach();
     std::fill(displacement_x_.begin(), displacement_x_.end(), 0.0);
     std::fill(displacement_y_.begin(), displacement_y_.end(), 0.0);
     time_since_build_ = 0;
@@ -168,8 +173,19 @@ class Engine {
   }
 
  private:
-  std::pair<std::size_t, std::size_t> chunk(std::size_t n, int t) const {
-    return {n * std::size_t(t) / std::size_t(threads_), n * std::size_t(t + 1) / std::size_t(threads_)};
+  /// The grains thread t owns: those of its list rows.
+  std::pair<std::size_t, std::size_t> own(int t) const { return {row_bounds_[std::size_t(t)], row_bounds_[std::size_t(t) + 1]}; }
+
+  /// reach_[t]: one past the last grain the rows of thread t reach (their own grains and partners).
+  void find_reach() {
+    reach_.assign(std::size_t(threads_), 0);
+    for (int t = 0; t < threads_; ++t) {
+      const auto [lo, hi] = own(t);
+      std::size_t end = hi;
+      for (std::size_t i = lo; i < hi; ++i)
+        if (list.row_start[i + 1] > list.row_start[i]) end = std::max<std::size_t>(end, list.partner[list.row_start[i + 1] - 1] + 1);
+      reach_[std::size_t(t)] = end;
+    }
   }
 
   /// Contact forces of the current state, reduced over threads; then (kick) the second half kick.
@@ -188,6 +204,7 @@ class Engine {
   /// Size the per-thread buffers for the current grain count (a no-op once sized).
   void prepare_buffers() {
     const std::size_t n = grains.size();
+    if (reach_.size() != std::size_t(threads_)) find_reach();
     if (vx_end_.size() == n && buffers_.size() == std::size_t(threads_)) return;
     buffers_.resize(std::size_t(threads_));
     extra_.assign(std::size_t(threads_ - 1) * 3, std::vector<double>(n, 0.0));
@@ -197,7 +214,7 @@ class Engine {
   }
 
   void kick_drift_part(int t, double y_scale) {
-    const auto [lo, hi] = chunk(grains.size(), t);
+    const auto [lo, hi] = own(t);
     const double half = 0.5 * dt, rate = streaming_rate(), centre = 0.5 * box.height;
     Grains& g = grains;
     double m2 = 0;
@@ -218,10 +235,10 @@ class Engine {
     max_d2_[std::size_t(t)] = m2;
   }
 
-  /// Zero this thread's force arrays, then add the contact forces of its rows.
+  /// Zero this thread's force arrays over the grains its rows reach, then add the contact forces
+  /// of its rows.
   template <bool kRecord>
   void forces_part(int t) {
-    const std::size_t n = grains.size();
     ForceBuffer& buf = buffers_[std::size_t(t)];
     if (t == 0) {
       buf.fx = grains.fx.data(), buf.fy = grains.fy.data(), buf.torque = grains.torque.data();
@@ -229,9 +246,10 @@ class Engine {
       const std::size_t e = std::size_t(t - 1) * 3;
       buf.fx = extra_[e].data(), buf.fy = extra_[e + 1].data(), buf.torque = extra_[e + 2].data();
     }
-    std::fill(buf.fx, buf.fx + n, 0.0);
-    std::fill(buf.fy, buf.fy + n, 0.0);
-    std::fill(buf.torque, buf.torque + n, 0.0);
+    const std::size_t lo = row_bounds_[std::size_t(t)], hi = reach_[std::size_t(t)];
+    std::fill(buf.fx + lo, buf.fx + hi, 0.0);
+    std::fill(buf.fy + lo, buf.fy + hi, 0.0);
+    std::fill(buf.torque + lo, buf.torque + hi, 0.0);
     buf.reset_sums();
     std::visit(
         [&](const auto& law_) {
@@ -242,16 +260,21 @@ class Engine {
         law);
   }
 
-  /// Sum the other threads' buffers into the grains' arrays; then (kick) the second half kick.
+  /// Sum the buffers that reach this thread's grains into the grains' arrays, in thread order
+  /// (grains thread 0 does not reach start from zero); then (kick) the second half kick.
   void reduce_part(int t, bool kick) {
-    const auto [lo, hi] = chunk(grains.size(), t);
+    const auto [lo, hi] = own(t);
     Grains& g = grains;
-    for (std::size_t e = 0; e < extra_.size(); e += 3)
-      for (std::size_t i = lo; i < hi; ++i) {
+    for (std::size_t i = std::max(lo, reach_[0]); i < hi; ++i) g.fx[i] = g.fy[i] = g.torque[i] = 0;
+    for (int u = 1; u < threads_; ++u) {
+      const std::size_t e = std::size_t(u - 1) * 3;
+      const std::size_t from = std::max(lo, row_bounds_[std::size_t(u)]), to = std::min(hi, reach_[std::size_t(u)]);
+      for (std::size_t i = from; i < to; ++i) {
         g.fx[i] += extra_[e][i];
         g.fy[i] += extra_[e + 1][i];
         g.torque[i] += extra_[e + 2][i];
       }
+    }
     const std::size_t hi_mobile = std::min(hi, mobile());
     if constexpr (BodyForce::enabled)
       for (std::size_t i = lo; i < hi_mobile; ++i) body_force.add(g.mass[i], g.fx[i], g.fy[i]);
@@ -305,6 +328,7 @@ class Engine {
   std::vector<double> max_d2_, kinetic_;
   std::vector<double> vx_end_, vy_end_;  ///< velocities predicted at the end of the step (dashpot)
   std::vector<std::size_t> row_bounds_;
+  std::vector<std::size_t> reach_;  ///< per thread, derived from the list and row_bounds_ (find_reach)
   std::vector<double> displacement_x_, displacement_y_;
   double max_displacement2_ = 0, time_since_build_ = 0, height_at_build_ = 1, a_max_ = 0;
 };
