@@ -13,7 +13,8 @@
 // the end of the arrays when grains are sorted, get no body force, count in no kinetic sum, and
 // pairs of two immobile grains are not listed.
 // Threads: two parallel regions per step (drift; forces + kick), the list rebuild between them
-// parallel on its own. The list rows are split evenly by pairs, and each thread owns the grains
+// parallel on its own; one thread opens none (an OpenMP region or barrier costs a futex system
+// call even for a team of one: 1.2-1.5 us each on the 2-core VM this was measured on). The list rows are split evenly by pairs, and each thread owns the grains
 // of its rows in every pass (kicks, drift, the reduction), so that a grain's data stays in one
 // core's cache. Thread 0 sums forces into the grains' arrays, every other thread into its own
 // buffer over the grains its rows reach (the half list reaches only later grains), reduced in a
@@ -89,8 +90,12 @@ class Engine {
   void step(double y_scale = 1.0) {
     prepare_buffers();
     box.advance(dt);  // image shift at t + dt: grains that cross during the drift wrap with it
+    if (threads_ == 1) {
+      kick_drift_part(0, y_scale);
+    } else {
 #pragma omp parallel num_threads(threads_)
-    kick_drift_part(omp_get_thread_num(), y_scale);
+      kick_drift_part(omp_get_thread_num(), y_scale);
+    }
     for (double m : max_d2_) max_displacement2_ = std::max(max_displacement2_, m);
     time_since_build_ += dt;
     if (rebuild_needed()) rebuild(true);  // parallel inside
@@ -191,6 +196,12 @@ class Engine {
   /// Contact forces of the current state, reduced over threads; then (kick) the second half kick.
   template <bool kRecord>
   void forces_and_kick(bool kick) {
+    if (threads_ == 1) {
+      forces_part<kRecord>(0);
+      reduce_part(0, kick);
+      collect_sums<kRecord>();
+      return;
+    }
 #pragma omp parallel num_threads(threads_)
     {
       const int t = omp_get_thread_num();

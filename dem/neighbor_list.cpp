@@ -93,8 +93,12 @@ void NeighborList::build(const std::vector<double>& x, const std::vector<double>
       row_start[i + 1] = std::uint32_t(out.size() - row_begin);  // row length for now
     }
   };
+  if (threads == 1) {
+    search(0);  // no OpenMP region for one thread (engine.h: its cost)
+  } else {
 #pragma omp parallel for num_threads(threads) schedule(static, 1)
-  for (int t = 0; t < threads; ++t) search(t);
+    for (int t = 0; t < threads; ++t) search(t);
+  }
   for (std::size_t i = 0; i < n; ++i) row_start[i + 1] += row_start[i];
   partner.resize(row_start[n]);
   {
@@ -110,7 +114,7 @@ void NeighborList::build(const std::vector<double>& x, const std::vector<double>
   touching.assign(partner.size(), 0);
   if (old_row_start_.size() == n + 1 && !old_history_.empty() && old_touching_.size() == old_history_.size()) {
     const bool reordered = !old_index_of.empty();
-#pragma omp parallel for num_threads(threads) schedule(static)
+#pragma omp parallel for num_threads(threads) schedule(static) if (threads > 1)
     for (std::size_t i = 0; i < n; ++i) {
       for (std::uint32_t k = row_start[i]; k < row_start[i + 1]; ++k) {
         std::uint32_t a = reordered ? old_index_of[i] : std::uint32_t(i);
