@@ -12,9 +12,10 @@
 // the driver sets; their contacts use m_eff = m of the mobile grain (a rigid wall); they stay at
 // the end of the arrays when grains are sorted, get no body force, count in no kinetic sum, and
 // pairs of two immobile grains are not listed.
-// Threads: two parallel regions per step (drift; forces + kick), the list rebuild between them
-// parallel on its own; one thread opens none (an OpenMP region or barrier costs a futex system
-// call even for a team of one: 1.2-1.5 us each on the 2-core VM this was measured on). The list rows are split evenly by pairs, and each thread owns the grains
+// Threads: one parallel region per step (drift | forces | reduction + kick, spin barriers
+// between), a second after a list rebuild, which is parallel on its own; one thread opens none
+// (an OpenMP region or barrier costs a futex system call even for a team of one: 1.2-1.5 us
+// each on the 2-core VM this was measured on). The list rows are split evenly by pairs, and each thread owns the grains
 // of its rows in every pass (kicks, drift, the reduction), so that a grain's data stays in one
 // core's cache. Thread 0 sums forces into the grains' arrays, every other thread into its own
 // buffer over the grains its rows reach (the half list reaches only later grains), reduced in a
@@ -38,6 +39,7 @@
 #include "dem/force_loop.h"
 #include "dem/grains.h"
 #include "dem/neighbor_list.h"
+#include "dem/spin_barrier.h"
 #include "core/state_archive.h"
 
 namespace nlgran::dem {
@@ -90,16 +92,28 @@ class Engine {
   void step(double y_scale = 1.0) {
     prepare_buffers();
     box.advance(dt);  // image shift at t + dt: grains that cross during the drift wrap with it
-    if (threads_ == 1) {
-      kick_drift_part(0, y_scale);
-    } else {
-#pragma omp parallel num_threads(threads_)
-      kick_drift_part(omp_get_thread_num(), y_scale);
-    }
+    const double since_build = time_since_build_ + dt;
+    auto list_expired = [&] {  // every thread decides alike, from the drift's maxima
+      double m2 = max_displacement2_;
+      for (double m : max_d2_) m2 = std::max(m2, m);
+      return rebuild_needed(m2, since_build);
+    };
+    run_phases([&](int t) { kick_drift_part(t, y_scale); },
+               [&](int t) {
+                 if (!list_expired()) forces_part<kRecord>(t);
+               },
+               [&](int t) {
+                 if (!list_expired()) reduce_part(t, true);
+               });
+    const bool expired = list_expired();
     for (double m : max_d2_) max_displacement2_ = std::max(max_displacement2_, m);
-    time_since_build_ += dt;
-    if (rebuild_needed()) rebuild(true);  // parallel inside
-    forces_and_kick<kRecord>(true);
+    time_since_build_ = since_build;
+    if (expired) {
+      rebuild(true);  // parallel inside
+      forces_and_kick<kRecord>(true);
+    } else {
+      collect_sums<kRecord>();
+    }
   }
 
   /// The complete state (checkpoints): the same sequence of steps follows bit for bit.
@@ -181,35 +195,66 @@ class Engine {
   /// The grains thread t owns: those of its list rows.
   std::pair<std::size_t, std::size_t> own(int t) const { return {row_bounds_[std::size_t(t)], row_bounds_[std::size_t(t) + 1]}; }
 
-  /// reach_[t]: one past the last grain the rows of thread t reach (their own grains and partners).
+  /// A range of grains [lo, hi).
+  struct Span {
+    std::size_t lo, hi;
+  };
+
+  /// reach_[t]: the grains the rows of thread t write forces to (its own grains and their
+  /// partners), as ascending disjoint spans; gaps of fewer than kSpanGap grains are closed. Its
+  /// rows reach later grains only (half list), mostly just past its own, but also grains far
+  /// away: the walls at the end of the arrays, across the Lees-Edwards boundary the top rows.
   void find_reach() {
-    reach_.assign(std::size_t(threads_), 0);
+    constexpr std::size_t kSpanGap = 16;
+    reach_.assign(std::size_t(threads_), {});
+    std::vector<std::uint32_t> hit;
     for (int t = 0; t < threads_; ++t) {
       const auto [lo, hi] = own(t);
-      std::size_t end = hi;
-      for (std::size_t i = lo; i < hi; ++i)
-        if (list.row_start[i + 1] > list.row_start[i]) end = std::max<std::size_t>(end, list.partner[list.row_start[i + 1] - 1] + 1);
-      reach_[std::size_t(t)] = end;
+      hit.assign(list.partner.begin() + list.row_start[lo], list.partner.begin() + list.row_start[hi]);
+      std::sort(hit.begin(), hit.end());
+      std::vector<Span>& spans = reach_[std::size_t(t)];
+      if (hi > lo) spans.push_back({lo, hi});
+      for (std::uint32_t j : hit) {
+        if (!spans.empty() && j < spans.back().hi + kSpanGap) {
+          spans.back().hi = std::max<std::size_t>(spans.back().hi, j + 1);
+        } else {
+          spans.push_back({j, std::size_t(j) + 1});
+        }
+      }
     }
   }
 
   /// Contact forces of the current state, reduced over threads; then (kick) the second half kick.
   template <bool kRecord>
   void forces_and_kick(bool kick) {
+    run_phases([&](int t) { forces_part<kRecord>(t); }, [&](int t) { reduce_part(t, kick); });
+    collect_sums<kRecord>();
+  }
+
+  /// phase(t) for every part t = 0 .. threads-1, one phase after the other (a barrier between).
+  /// One OpenMP region for all of them (each region costs a futex system call: see the top), and
+  /// none for one thread. A smaller team than asked (OMP_DYNAMIC, a thread limit) runs every
+  /// part on its first thread, in the same order of summation.
+  template <class... Phases>
+  void run_phases(const Phases&... phases) {
     if (threads_ == 1) {
-      forces_part<kRecord>(0);
-      reduce_part(0, kick);
-      collect_sums<kRecord>();
+      (phases(0), ...);
       return;
     }
 #pragma omp parallel num_threads(threads_)
     {
       const int t = omp_get_thread_num();
-      forces_part<kRecord>(t);
-#pragma omp barrier
-      reduce_part(t, kick);
+      if (omp_get_num_threads() == threads_) {
+        int k = 0;
+        ((k++ > 0 ? barrier_.wait() : void(), phases(t)), ...);  // a barrier before each phase but the first
+      } else if (t == 0) {
+        ((for_each_part(phases)), ...);
+      }
     }
-    collect_sums<kRecord>();
+  }
+  template <class Phase>
+  void for_each_part(const Phase& phase) const {
+    for (int u = 0; u < threads_; ++u) phase(u);
   }
 
   /// Size the per-thread buffers for the current grain count (a no-op once sized).
@@ -257,10 +302,11 @@ class Engine {
       const std::size_t e = std::size_t(t - 1) * 3;
       buf.fx = extra_[e].data(), buf.fy = extra_[e + 1].data(), buf.torque = extra_[e + 2].data();
     }
-    const std::size_t lo = row_bounds_[std::size_t(t)], hi = reach_[std::size_t(t)];
-    std::fill(buf.fx + lo, buf.fx + hi, 0.0);
-    std::fill(buf.fy + lo, buf.fy + hi, 0.0);
-    std::fill(buf.torque + lo, buf.torque + hi, 0.0);
+    for (const Span& r : reach_[std::size_t(t)]) {
+      std::fill(buf.fx + r.lo, buf.fx + r.hi, 0.0);
+      std::fill(buf.fy + r.lo, buf.fy + r.hi, 0.0);
+      std::fill(buf.torque + r.lo, buf.torque + r.hi, 0.0);
+    }
     buf.reset_sums();
     std::visit(
         [&](const auto& law_) {
@@ -272,19 +318,29 @@ class Engine {
   }
 
   /// Sum the buffers that reach this thread's grains into the grains' arrays, in thread order
-  /// (grains thread 0 does not reach start from zero); then (kick) the second half kick.
+  /// (grains thread 0 does not reach start from zero); then (kick) the second half kick. Only
+  /// later threads' buffers can reach a grain, so thread 0 sums nothing.
   void reduce_part(int t, bool kick) {
     const auto [lo, hi] = own(t);
     Grains& g = grains;
-    for (std::size_t i = std::max(lo, reach_[0]); i < hi; ++i) g.fx[i] = g.fy[i] = g.torque[i] = 0;
+    std::size_t from = lo;  // zero what thread 0 does not reach
+    auto zero = [&](std::size_t a, std::size_t b) {
+      for (std::size_t i = a; i < b; ++i) g.fx[i] = g.fy[i] = g.torque[i] = 0;
+    };
+    for (const Span& r : reach_[0]) {
+      if (r.lo >= hi) break;
+      if (r.lo > from) zero(from, r.lo);
+      from = std::max(from, r.hi);
+    }
+    zero(from, hi);
     for (int u = 1; u < threads_; ++u) {
       const std::size_t e = std::size_t(u - 1) * 3;
-      const std::size_t from = std::max(lo, row_bounds_[std::size_t(u)]), to = std::min(hi, reach_[std::size_t(u)]);
-      for (std::size_t i = from; i < to; ++i) {
-        g.fx[i] += extra_[e][i];
-        g.fy[i] += extra_[e + 1][i];
-        g.torque[i] += extra_[e + 2][i];
-      }
+      for (const Span& r : reach_[std::size_t(u)])
+        for (std::size_t i = std::max(lo, r.lo); i < std::min(hi, r.hi); ++i) {
+          g.fx[i] += extra_[e][i];
+          g.fy[i] += extra_[e + 1][i];
+          g.torque[i] += extra_[e + 2][i];
+        }
     }
     const std::size_t hi_mobile = std::min(hi, mobile());
     if constexpr (BodyForce::enabled)
@@ -325,21 +381,22 @@ class Engine {
     }
   }
 
-  bool rebuild_needed() const {
+  bool rebuild_needed(double max_displacement2, double time_since_build) const {
     const double reach = 2 * a_max_ + skin;
-    const double drift = 2 * std::sqrt(max_displacement2_) +
-                         std::fabs(streaming_rate()) * reach * time_since_build_ +
+    const double drift = 2 * std::sqrt(max_displacement2) +
+                         std::fabs(streaming_rate()) * reach * time_since_build +
                          reach * std::fabs(std::log(box.height / height_at_build_));
     return drift > skin;
   }
 
   int threads_;
+  SpinBarrier barrier_{threads_};
   std::vector<ForceBuffer> buffers_;
   std::vector<std::vector<double>> extra_;  ///< force arrays of threads 1.. (fx, fy, torque each)
   std::vector<double> max_d2_, kinetic_;
   std::vector<double> vx_end_, vy_end_;  ///< velocities predicted at the end of the step (dashpot)
   std::vector<std::size_t> row_bounds_;
-  std::vector<std::size_t> reach_;  ///< per thread, derived from the list and row_bounds_ (find_reach)
+  std::vector<std::vector<Span>> reach_;  ///< per thread, derived from the list and row_bounds_ (find_reach)
   std::vector<double> displacement_x_, displacement_y_;
   double max_displacement2_ = 0, time_since_build_ = 0, height_at_build_ = 1, a_max_ = 0;
 };

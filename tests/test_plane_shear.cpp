@@ -1,8 +1,14 @@
-// The PS driver: reproducibility for a seed and thread count, and pressure control.
+// The PS driver: reproducibility for a seed and thread count, and pressure control; the
+// engine's thread barrier.
+#include <omp.h>
+
+#include <atomic>
 #include <catch2/catch.hpp>
+#include <vector>
 
 #include "core/scene.h"
 #include "dem/simulation.h"
+#include "dem/spin_barrier.h"
 
 namespace {
 nlgran::Scene small_scene(std::uint64_t seed) {
@@ -42,6 +48,52 @@ TEST_CASE("a run is identical for a seed and thread count", "[plane-shear][deter
     CHECK(a == b);  // bitwise
   }
   CHECK(final_state(small_scene(5), 1) != final_state(small_scene(6), 1));
+}
+
+TEST_CASE("a team smaller than asked runs every part in the same order", "[plane-shear][determinism]") {
+  // Inside an active parallel region (nested parallelism off, the default) the engine's region
+  // gets one thread: its fallback runs both threads' parts on it.
+  const auto two = final_state(small_scene(5), 2);
+  std::vector<double> nested;
+  int team = 0;
+#pragma omp parallel num_threads(2)
+  {
+#pragma omp single
+    {
+#pragma omp parallel num_threads(2)
+      team = omp_get_num_threads();
+      nested = final_state(small_scene(5), 2);
+    }
+  }
+  REQUIRE(team == 1);  // the premise: the nested region had a smaller team
+  CHECK(nested == two);  // bitwise
+  CHECK(nested != final_state(small_scene(5), 1));  // a different row split sums differently
+}
+
+TEST_CASE("the spin barrier holds every thread until all arrive", "[threads]") {
+  constexpr int kThreads = 2, kRounds = 20000;
+  nlgran::dem::SpinBarrier barrier(kThreads);
+  std::vector<std::atomic<int>> round(kThreads);
+  for (auto& r : round) r = -1;
+  std::atomic<int> early{0};
+#pragma omp parallel num_threads(kThreads)
+  {
+    const int t = omp_get_thread_num();
+    if (omp_get_num_threads() == kThreads)
+      for (int k = 0; k < kRounds; ++k) {
+        round[std::size_t(t)].store(k, std::memory_order_relaxed);
+        barrier.wait();
+        for (const auto& r : round)  // after the barrier every thread has written round k ...
+          if (r.load(std::memory_order_relaxed) < k) ++early;
+        barrier.wait();  // ... and none writes k + 1 before all have looked
+        for (const auto& r : round)
+          if (r.load(std::memory_order_relaxed) > k) ++early;
+        barrier.wait();
+      }
+  }
+  CHECK(early == 0);
+  CHECK(round[0] == kRounds - 1);
+  CHECK(round[1] == kRounds - 1);
 }
 
 TEST_CASE("compaction brings the normal stress to P_w", "[plane-shear]") {
