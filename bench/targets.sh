@@ -2,6 +2,7 @@
 # Every speed and memory target of the DEM and the continuum side, measured in one command, each
 # with the number reached and whether it is met (docs/performance.md has the last results):
 #   bash bench/targets.sh [BUILD_DIR] [REPEATS]      (19 minutes on this 2-core VM, idle; LAMMPS needed)
+#  0. the bench on one thread pinned to each CPU (a VM's CPUs can differ by 25% for minutes)
 #  1. nlgran per core against LAMMPS at 3.6k and 57.8k grains (bench/lammps/speed_ratio.sh): >= 4x
 #  2. the cost per grain-step at 1.04e6 grains (17 x 17 tiles of a compacted 3.6k cell) within 20% of 3.6k
 #  3. engine memory <= 400 B per grain (peak resident memory of the bench at 1.04e6 grains)
@@ -18,6 +19,15 @@ bench=$build/bench/bench_plane_shear nlgran=$build/nlgran
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 verdict() { /usr/bin/python3 -c "import sys; v, t, ge = float(sys.argv[1]), float(sys.argv[2]), sys.argv[3] == 'ge'; print('met' if (v >= t if ge else v <= t) else 'NOT met')" "$@"; }
+
+echo "== 0. the cores: bench PS 3.6k on one thread pinned to each CPU (unequal CPUs bound the two-thread gains)"
+for cpu in $(taskset -pc $$ | sed 's/.*: //' | /usr/bin/python3 -c "
+import sys
+for part in sys.stdin.read().strip().split(','):
+    a, _, b = part.partition('-')
+    print(*range(int(a), int(b or a) + 1))"); do
+  echo "   CPU $cpu: $(taskset -c "$cpu" "$bench" --height 60 --threads 1 --steps 3000 --repeats 3 | tail -1 | sed -E 's/.*median ([0-9.e+]+) particle-steps.*/\1/') particle-steps/s"
+done
 
 echo "== 1. per core against LAMMPS (target >= 4)"
 bash "$here/lammps/speed_ratio.sh" "$bench" 5000 | tee "$work/ratio.txt"

@@ -12,12 +12,12 @@
 // the driver sets; their contacts use m_eff = m of the mobile grain (a rigid wall); they stay at
 // the end of the arrays when grains are sorted, get no body force, count in no kinetic sum, and
 // pairs of two immobile grains are not listed.
-// Threads: one parallel region per step (drift | forces | reduction + kick, spin barriers
-// between), a second after a list rebuild, which is parallel on its own; one thread opens none
-// (an OpenMP region or barrier costs a futex system call even for a team of one: 1.2-1.5 us
-// each on the 2-core VM this was measured on). The list rows are split evenly by pairs, and each thread owns the grains
-// of its rows in every pass (kicks, drift, the reduction), so that a grain's data stays in one
-// core's cache. Thread 0 sums forces into the grains' arrays, every other thread into its own
+// Threads: one parallel region per step (drift | forces | reduction + kick, with spin waits
+// between: team_progress.h), a second after a list rebuild, which is parallel on its own; one
+// thread opens none (an OpenMP region or barrier costs a futex system call even for a team of
+// one: 1.2-1.5 us each on the 2-core VM this was measured on). The list rows are split evenly by
+// pairs, and each thread owns the grains of its rows in every pass (kicks, drift, the
+// reduction), so that a grain's data stays in one core's cache. Thread 0 sums forces into the grains' arrays, every other thread into its own
 // buffer over the grains its rows reach (the half list reaches only later grains), reduced in a
 // fixed order, so a run is reproducible for a given seed and thread count.
 //
@@ -39,7 +39,7 @@
 #include "dem/force_loop.h"
 #include "dem/grains.h"
 #include "dem/neighbor_list.h"
-#include "dem/spin_barrier.h"
+#include "dem/team_progress.h"
 #include "core/state_archive.h"
 
 namespace nlgran::dem {
@@ -231,22 +231,33 @@ class Engine {
     collect_sums<kRecord>();
   }
 
-  /// phase(t) for every part t = 0 .. threads-1, one phase after the other (a barrier between).
-  /// One OpenMP region for all of them (each region costs a futex system call: see the top), and
-  /// none for one thread. A smaller team than asked (OMP_DYNAMIC, a thread limit) runs every
-  /// part on its first thread, in the same order of summation.
+  /// phase(t) for every part t = 0 .. threads-1, one phase after the other: every thread waits
+  /// for all the others before each phase but the last, and before the last (the reduction) only
+  /// for the earlier threads: a thread's rows reach only later grains (half list), so only
+  /// earlier threads' forces reach its grains. One OpenMP region for all of them (each region
+  /// costs a futex system call: see the top), none for one thread. A smaller team than asked
+  /// (OMP_DYNAMIC, a thread limit) runs every part on its first thread, in the same order of
+  /// summation.
   template <class... Phases>
   void run_phases(const Phases&... phases) {
     if (threads_ == 1) {
       (phases(0), ...);
       return;
     }
+    constexpr int kLast = int(sizeof...(Phases));
+    const std::uint64_t base = progress_.begin();
 #pragma omp parallel num_threads(threads_)
     {
       const int t = omp_get_thread_num();
       if (omp_get_num_threads() == threads_) {
-        int k = 0;
-        ((k++ > 0 ? barrier_.wait() : void(), phases(t)), ...);  // a barrier before each phase but the first
+        int k = 0;  // phases done
+        auto wait_before = [&] {
+          if (k == 0) return;
+          const int until = k + 1 == kLast ? t : threads_;  // the last phase: earlier threads only
+          for (int u = 0; u < until; ++u)
+            if (u != t) progress_.wait(u, base, k);
+        };
+        ((wait_before(), phases(t), progress_.done(t, base, ++k)), ...);
       } else if (t == 0) {
         ((for_each_part(phases)), ...);
       }
@@ -390,7 +401,7 @@ class Engine {
   }
 
   int threads_;
-  SpinBarrier barrier_{threads_};
+  TeamProgress progress_{threads_};
   std::vector<ForceBuffer> buffers_;
   std::vector<std::vector<double>> extra_;  ///< force arrays of threads 1.. (fx, fy, torque each)
   std::vector<double> max_d2_, kinetic_;

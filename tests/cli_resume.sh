@@ -10,9 +10,10 @@ trap 'rm -rf "$work"' EXIT
 fail=0
 for scene in psg_resume ps_resume; do
   "$nlgran" run "$data/$scene.toml" -o "$work/$scene-full.h5" --quiet --threads 1 2>/dev/null || { echo "FAIL $scene: full run"; fail=1; continue; }
-  "$nlgran" run "$data/$scene.toml" -o "$work/$scene.h5" --quiet --threads 1 2>"$work/err" &
+  "$nlgran" run "$data/$scene.toml" -o "$work/$scene.h5" --quiet --threads 1 --progress-fd 3 2>"$work/err" 3>"$work/progress" &
   pid=$!
-  sleep 2
+  # stop it once it reports the measurement (a fixed 2 s sleep raced a run that took 2 s)
+  for _ in $(seq 600); do grep -q " measurement$" "$work/progress" && break; sleep 0.1; done
   kill -INT $pid
   wait $pid
   rc=$?

@@ -8,7 +8,7 @@
 
 #include "core/scene.h"
 #include "dem/simulation.h"
-#include "dem/spin_barrier.h"
+#include "dem/team_progress.h"
 
 namespace {
 nlgran::Scene small_scene(std::uint64_t seed) {
@@ -70,30 +70,38 @@ TEST_CASE("a team smaller than asked runs every part in the same order", "[plane
   CHECK(nested != final_state(small_scene(5), 1));  // a different row split sums differently
 }
 
-TEST_CASE("the spin barrier holds every thread until all arrive", "[threads]") {
-  constexpr int kThreads = 2, kRounds = 20000;
-  nlgran::dem::SpinBarrier barrier(kThreads);
-  std::vector<std::atomic<int>> round(kThreads);
-  for (auto& r : round) r = -1;
-  std::atomic<int> early{0};
+TEST_CASE("a thread waiting on another's phase sees what that phase wrote", "[threads]") {
+  // Regions of two phases, as the engine's step: each thread writes its slot in phase 1 and
+  // reads every slot after waiting for the others' phase 1; in phase 2 thread 0 writes, thread 1
+  // waits for it and reads. A wait that returned early would read an older region's value.
+  constexpr int kThreads = 2, kRegions = 5000;
+  nlgran::dem::TeamProgress progress(kThreads);
+  std::vector<std::atomic<int>> slot(kThreads);
+  for (auto& v : slot) v = -1;
+  std::atomic<int> second{-1}, stale{0}, regions{0};
+  for (int r = 0; r < kRegions; ++r) {
+    const std::uint64_t base = progress.begin();
 #pragma omp parallel num_threads(kThreads)
-  {
-    const int t = omp_get_thread_num();
-    if (omp_get_num_threads() == kThreads)
-      for (int k = 0; k < kRounds; ++k) {
-        round[std::size_t(t)].store(k, std::memory_order_relaxed);
-        barrier.wait();
-        for (const auto& r : round)  // after the barrier every thread has written round k ...
-          if (r.load(std::memory_order_relaxed) < k) ++early;
-        barrier.wait();  // ... and none writes k + 1 before all have looked
-        for (const auto& r : round)
-          if (r.load(std::memory_order_relaxed) > k) ++early;
-        barrier.wait();
+    if (omp_get_num_threads() == kThreads) {
+      const int t = omp_get_thread_num();
+      slot[std::size_t(t)].store(r, std::memory_order_relaxed);
+      progress.done(t, base, 1);
+      for (int u = 0; u < kThreads; ++u) {
+        progress.wait(u, base, 1);
+        if (slot[std::size_t(u)].load(std::memory_order_relaxed) != r) ++stale;
       }
+      if (t == 0) second.store(r, std::memory_order_relaxed);
+      progress.done(t, base, 2);
+      if (t == 1) {
+        progress.wait(0, base, 2);
+        if (second.load(std::memory_order_relaxed) != r) ++stale;
+        ++regions;
+      }
+    }
   }
-  CHECK(early == 0);
-  CHECK(round[0] == kRounds - 1);
-  CHECK(round[1] == kRounds - 1);
+  CHECK(regions == kRegions);  // the premise: every region had its two threads
+  CHECK(stale == 0);
+  CHECK(progress.begin() == 2 * std::uint64_t(kRegions));  // counters equal after each region
 }
 
 TEST_CASE("compaction brings the normal stress to P_w", "[plane-shear]") {

@@ -1,0 +1,55 @@
+#pragma once
+// How far each thread of the engine's team has come through the phases of one OpenMP region,
+// for waits between phases without a system call: a thread publishes each phase it finishes
+// (release) and waits (acquire) for just the threads whose results its next phase reads, spinning
+// and then yielding (so that more threads than free cores still progress). libgomp's
+// `omp barrier` makes a futex system call at every barrier, 1.2-1.5 us on the 2-core VM this was
+// measured on, where a wait here costs about 0.45 us (a step of 900 grains takes about 20 us on
+// two threads).
+//
+// Use: the thread that opens the region calls begin() and shares the base it returns; in the
+// region thread t calls done(t, base, k) after its phase k (1, 2, ...) and wait(u, base, k) for
+// thread u's phase k. Every thread finishes the same phases, so all counters are equal again
+// after the region.
+#include <algorithm>
+#include <atomic>
+#include <cstdint>
+#include <thread>
+#include <vector>
+
+namespace nlgran::dem {
+
+class TeamProgress {
+ public:
+  explicit TeamProgress(int threads = 1) : count_(std::size_t(std::max(1, threads))) {}
+  // Copies start fresh: the counters hold no state between regions that a copy needs.
+  TeamProgress(const TeamProgress& o) : count_(o.count_.size()) {}
+  TeamProgress& operator=(const TeamProgress& o) {
+    count_ = std::vector<Counter>(o.count_.size());
+    return *this;
+  }
+
+  int threads() const { return int(count_.size()); }
+
+  /// Before a region, outside it: the base of its phase counts.
+  std::uint64_t begin() const { return count_[0].phases.load(std::memory_order_relaxed); }
+
+  /// Thread t has finished phase k of the region that began at `base`.
+  void done(int t, std::uint64_t base, int k) { count_[std::size_t(t)].phases.store(base + std::uint64_t(k), std::memory_order_release); }
+
+  /// Wait until thread u has finished phase k of the region that began at `base`.
+  void wait(int u, std::uint64_t base, int k) const {
+    const std::atomic<std::uint64_t>& c = count_[std::size_t(u)].phases;
+    for (int spins = 0; c.load(std::memory_order_acquire) < base + std::uint64_t(k); ++spins)
+      if (spins > kSpinsBeforeYield) std::this_thread::yield();
+  }
+
+ private:
+  static constexpr int kSpinsBeforeYield = 20000;  // ~20-50 us of spinning
+  struct alignas(64) Counter {  // one cache line each: a thread's stores do not disturb the others'
+    std::atomic<std::uint64_t> phases{0};
+  };
+  std::vector<Counter> count_;
+};
+
+}  // namespace nlgran::dem
