@@ -4,8 +4,8 @@
 // (release) and waits (acquire) for just the threads whose results its next phase reads, spinning
 // and then yielding (so that more threads than free cores still progress). libgomp's
 // `omp barrier` makes a futex system call at every barrier, 1.2-1.5 us on the 2-core VM this was
-// measured on, where a wait here costs about 0.45 us (a step of 900 grains takes about 20 us on
-// two threads).
+// measured on, where a spin wait on an atomic counter cost 0.4-0.6 us (a step of 900 grains takes
+// about 30 us on two threads there).
 //
 // Use: the thread that opens the region calls begin() and shares the base it returns; in the
 // region thread t calls done(t, base, k) after its phase k (1, 2, ...) and wait(u, base, k) for
