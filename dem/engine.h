@@ -17,9 +17,10 @@
 // thread opens none (an OpenMP region or barrier costs a futex system call even for a team of
 // one: 1.2-1.5 us each on the 2-core VM this was measured on). The list rows are split evenly by
 // pairs, and each thread owns the grains of its rows in every pass (kicks, drift, the
-// reduction), so that a grain's data stays in one core's cache. Thread 0 sums forces into the grains' arrays, every other thread into its own
-// buffer over the grains its rows reach (the half list reaches only later grains), reduced in a
-// fixed order, so a run is reproducible for a given seed and thread count.
+// reduction), so that a grain's data stays in one core's cache. Thread 0 sums forces into the
+// grains' arrays, every other thread into its own buffer over the grains its rows reach (the half
+// list reaches only later grains), reduced in a fixed order, so a run is reproducible for a given
+// seed and thread count.
 //
 // Verlet-list rebuild: each grain accumulates its displacement relative to the streaming field
 // u = shear_rate (y - H/2) e_x of the boundary (non-affine displacement; a crossing grain keeps it
@@ -329,8 +330,8 @@ class Engine {
   }
 
   /// Sum the buffers that reach this thread's grains into the grains' arrays, in thread order
-  /// (grains thread 0 does not reach start from zero); then (kick) the second half kick. Only
-  /// later threads' buffers can reach a grain, so thread 0 sums nothing.
+  /// (grains thread 0 does not reach start from zero); then (kick) the second half kick. A
+  /// thread's rows reach only its own and later grains, so thread 0 sums nothing.
   void reduce_part(int t, bool kick) {
     const auto [lo, hi] = own(t);
     Grains& g = grains;
