@@ -22,12 +22,9 @@ namespace nlgran::dem {
 class TeamProgress {
  public:
   explicit TeamProgress(int threads = 1) : count_(std::size_t(std::max(1, threads))) {}
-  // Copies start fresh: the counters hold no state between regions that a copy needs.
-  TeamProgress(const TeamProgress& o) : count_(o.count_.size()) {}
-  TeamProgress& operator=(const TeamProgress& o) {
-    count_ = std::vector<Counter>(o.count_.size());
-    return *this;
-  }
+  // Movable (an Engine is returned by value), not copyable: the counters are atomics.
+  TeamProgress(TeamProgress&&) noexcept = default;
+  TeamProgress& operator=(TeamProgress&&) noexcept = default;
 
   int threads() const { return int(count_.size()); }
 
