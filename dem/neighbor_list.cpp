@@ -114,8 +114,7 @@ void NeighborList::build(const std::vector<double>& x, const std::vector<double>
   touching.assign(partner.size(), 0);
   if (old_row_start_.size() == n + 1 && !old_history_.empty() && old_touching_.size() == old_history_.size()) {
     const bool reordered = !old_index_of.empty();
-#pragma omp parallel for num_threads(threads) schedule(static) if (threads > 1)
-    for (std::size_t i = 0; i < n; ++i) {
+    auto carry = [&](std::size_t i) {
       for (std::uint32_t k = row_start[i]; k < row_start[i + 1]; ++k) {
         std::uint32_t a = reordered ? old_index_of[i] : std::uint32_t(i);
         std::uint32_t b = reordered ? old_index_of[partner[k]] : partner[k];
@@ -128,6 +127,12 @@ void NeighborList::build(const std::vector<double>& x, const std::vector<double>
           touching[k] = old_touching_[std::size_t(it - old_partner_.begin())];
         }
       }
+    };
+    if (threads == 1) {
+      for (std::size_t i = 0; i < n; ++i) carry(i);  // no OpenMP region (an if clause opens one)
+    } else {
+#pragma omp parallel for num_threads(threads) schedule(static)
+      for (std::size_t i = 0; i < n; ++i) carry(i);
     }
   }
 }
