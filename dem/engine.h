@@ -94,19 +94,17 @@ class Engine {
     prepare_buffers();
     box.advance(dt);  // image shift at t + dt: grains that cross during the drift wrap with it
     const double since_build = time_since_build_ + dt;
-    auto list_expired = [&] {  // every thread decides alike, from the drift's maxima
-      double m2 = max_displacement2_;
-      for (double m : max_d2_) m2 = std::max(m2, m);
-      return rebuild_needed(m2, since_build);
-    };
     run_phases([&](int t) { kick_drift_part(t, y_scale); },
-               [&](int t) {
-                 if (!list_expired()) forces_part<kRecord>(t);
+               [&](int t) {  // each thread decides once, and all alike, from the drift's maxima
+                 double m2 = max_displacement2_;
+                 for (double m : max_d2_) m2 = std::max(m2, m);
+                 expired_[std::size_t(t)] = rebuild_needed(m2, since_build);
+                 if (!expired_[std::size_t(t)]) forces_part<kRecord>(t);
                },
                [&](int t) {
-                 if (!list_expired()) reduce_part(t, true);
+                 if (!expired_[std::size_t(t)]) reduce_part(t, true);
                });
-    const bool expired = list_expired();
+    const bool expired = expired_[0];
     for (double m : max_d2_) max_displacement2_ = std::max(max_displacement2_, m);
     time_since_build_ = since_build;
     if (expired) {
@@ -277,6 +275,7 @@ class Engine {
     buffers_.resize(std::size_t(threads_));
     extra_.assign(std::size_t(threads_ - 1) * 3, std::vector<double>(n, 0.0));
     max_d2_.assign(std::size_t(threads_), 0.0);
+    expired_.assign(std::size_t(threads_), 0);
     kinetic_.assign(std::size_t(threads_), 0.0);
     vx_end_ = grains.vx, vy_end_ = grains.vy;
   }
@@ -406,6 +405,7 @@ class Engine {
   std::vector<ForceBuffer> buffers_;
   std::vector<std::vector<double>> extra_;  ///< force arrays of threads 1.. (fx, fy, torque each)
   std::vector<double> max_d2_, kinetic_;
+  std::vector<char> expired_;  ///< each thread's decision this step: the list must be rebuilt
   std::vector<double> vx_end_, vy_end_;  ///< velocities predicted at the end of the step (dashpot)
   std::vector<std::size_t> row_bounds_;
   std::vector<std::vector<Span>> reach_;  ///< per thread, derived from the list and row_bounds_ (find_reach)
