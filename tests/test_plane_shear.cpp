@@ -1,5 +1,5 @@
 // The PS driver: reproducibility for a seed and thread count, and pressure control; the
-// engine's thread barrier.
+// engine's threading (progress waits between phases, a smaller team than asked).
 #include <omp.h>
 
 #include <atomic>
