@@ -15,17 +15,14 @@
 set -eu
 build=$(realpath "${1:-build}") repeats=${2:-3}
 here=$(cd "$(dirname "$0")" && pwd)
+. "$here/cpus.sh"
 bench=$build/bench/bench_plane_shear nlgran=$build/nlgran
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 verdict() { /usr/bin/python3 -c "import sys; v, t, ge = float(sys.argv[1]), float(sys.argv[2]), sys.argv[3] == 'ge'; print('met' if (v >= t if ge else v <= t) else 'NOT met')" "$@"; }
 
 echo "== 0. the cores: bench PS 3.6k on one thread pinned to each CPU (unequal CPUs bound the two-thread gains)"
-for cpu in $(taskset -pc $$ | sed 's/.*: //' | /usr/bin/python3 -c "
-import sys
-for part in sys.stdin.read().strip().split(','):
-    a, _, b = part.partition('-')
-    print(*range(int(a), int(b or a) + 1))"); do
+for cpu in $(usable_cpus); do
   echo "   CPU $cpu: $(taskset -c "$cpu" "$bench" --height 60 --threads 1 --steps 3000 --repeats 3 | tail -1 | sed -E 's/.*median ([0-9.e+]+) particle-steps.*/\1/') particle-steps/s"
 done
 

@@ -13,7 +13,8 @@ set -eu
 bench=${1:-build/bench/bench_plane_shear} steps=${2:-5000}
 here=$(cd "$(dirname "$0")" && pwd)
 command -v lmp >/dev/null || { echo "needs LAMMPS: apt-get install lammps" >&2; exit 2; }
-cpu=${NLGRAN_BENCH_CPU:-$(taskset -pc $$ | sed 's/.*: //; s/.*[,-]//')}
+. "$here/../cpus.sh"
+cpu=${NLGRAN_BENCH_CPU:-$(usable_cpus | awk '{print $NF}')}
 pin() { taskset -c "$cpu" "$@"; }
 echo "(both pinned to CPU $cpu)"
 work=$(mktemp -d)
