@@ -19,13 +19,6 @@ std::vector<std::size_t> scored_strips(const ProfileTable& dem, const ScoreOptio
   return out;
 }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 double model_at(const std::vector<double>& y, const std::vector<double>& v, double at) {
   return continuum::interpolate_linear(y, v, at);
 }

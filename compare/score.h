@@ -12,6 +12,7 @@
 
 #include "core/prediction_data.h"
 #include "core/run_data.h"
+#include "core/statistics.h"  // median
 
 namespace nlgran::compare {
 
@@ -35,9 +36,6 @@ struct ModelScore {
 
 /// The strips scored (indices into the run's profiles).
 std::vector<std::size_t> scored_strips(const ProfileTable& dem, const ScoreOptions& options);
-
-/// Median of the values (NaN for none).
-double median(std::vector<double> values);
 
 /// Linear interpolation of a model profile at y (constant beyond its ends).
 double model_at(const std::vector<double>& y, const std::vector<double>& value, double at);

@@ -1,5 +1,6 @@
 #pragma once
 // Small statistics shared by the measurements.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -27,6 +28,14 @@ inline double standard_deviation(const std::vector<double>& v) {
 inline double error_of_mean(const std::vector<double>& v) {
   if (v.size() < 2) return std::numeric_limits<double>::quiet_NaN();
   return std::sqrt(squared_deviations(v) / double(v.size() - 1) / double(v.size()));
+}
+
+/// Median of the values (NaN for none).
+inline double median(std::vector<double> v) {
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 }  // namespace nlgran
