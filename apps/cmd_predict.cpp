@@ -81,7 +81,7 @@ int predict_command(const PredictCliOptions& o) {
     }
   };
   std::vector<ModelPrediction> predictions;
-  for (auto m : models) predictions.push_back(predict_one(m, cells));
+  for (auto m : models) predictions.push_back(continuum::timed_prediction([&] { return predict_one(m, cells); }));
 
   std::vector<ConvergenceRow> convergence;
   if (o.convergence) {

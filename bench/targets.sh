@@ -10,7 +10,8 @@
 #  5. two threads on whole runs (the command's wall time, medians of REPEATS): PS of 3.6k grains over
 #     200 t_i >= 1.85x; PSG and PF of about 1200 grains over 400 t_i >= 1.7x
 #  6. packing + compaction of 57.8k grains under 10% of a 100 t_i run (one thread)
-#  7. `nlgran predict`, steady ngf on 1000 cells in a fresh process <= 30 us (bench/predict_first_solve.sh)
+#  7. `nlgran predict`, steady ngf on 1000 cells in a fresh process: runtime_seconds <= 30 us, and the
+#     first call's time beside it (bench/predict_first_solve.sh)
 # Run it on an otherwise idle machine: a second job on the cores halves the two-thread numbers.
 set -eu
 build=$(realpath "${1:-build}") repeats=${2:-3}
@@ -90,7 +91,8 @@ print(f"   set-up {setup:.1f} s, 100 t_i of shear {run:.1f} s: {100 * share:.1f}
       f"{'met' if share < 0.1 else 'NOT met'}")
 PY
 
-echo "== 7. predict in a fresh process (target <= 30 us)"
+echo "== 7. predict in a fresh process: the file's runtime_seconds (target <= 30 us), and the first call"
 bash "$here/predict_first_solve.sh" "$nlgran" 15 | tee "$work/predict.txt" | sed 's/^/   /'
-ngf=$(grep "predict ngf" "$work/predict.txt" | sed -E 's/.*median +([0-9.]+) us.*/\1/')
-echo "   ngf $ngf us -> $(verdict "$ngf" 30 le)"
+ngf=$(grep "predict ngf" "$work/predict.txt" | sed -E 's/.*\(warm repeats\) median +([0-9.]+) us.*/\1/')
+first=$(grep "predict ngf" "$work/predict.txt" | sed -E 's/.*fresh process +([0-9.]+) us.*/\1/')
+echo "   ngf runtime_seconds $ngf us -> $(verdict "$ngf" 30 le); the first call $first us -> $(verdict "$first" 30 le)"

@@ -36,11 +36,13 @@ CompareResult compare_run(const RunData& run, const Scene& scene, const std::vec
   const continuum::RunStress rs = continuum::stress_of_run(dem, out.options.walled, cells);
   for (const auto& name : models) {
     const continuum::Model m = continuum::model_from_name(name);
-    out.predictions.push_back(continuum::predict_on_stress(m, rs.grid, rs.stress, scene.model, "dem-stress", {},
-                                                           rs.dv.empty() ? nullptr : &rs.dv));
+    out.predictions.push_back(continuum::timed_prediction([&] {
+      return continuum::predict_on_stress(m, rs.grid, rs.stress, scene.model, "dem-stress", {},
+                                          rs.dv.empty() ? nullptr : &rs.dv);
+    }));
     out.scores.push_back(score_model(dem, out.predictions.back(), out.options));
     if (with_statics) {
-      ModelPrediction s = continuum::predict_from_scene(m, scene, cells);
+      ModelPrediction s = continuum::timed_prediction([&] { return continuum::predict_from_scene(m, scene, cells); });
       s.model += "@scene";
       out.scores.push_back(score_model(dem, s, out.options));
       out.scores.back().mode = "scene-stress";
@@ -67,7 +69,8 @@ CompareResult compare_run(const RunData& run, const Scene& scene, const std::vec
     if (out.scaling.A_s.ok) fitted.scaling_A = out.scaling.A_s.value, fitted.scaling_B = out.scaling.B_s.value;
     refit.push_back("scaling");
     for (const auto& m : refit) {
-      ModelPrediction p = continuum::predict_on_stress(m, rs.grid, rs.stress, fitted, "dem-stress");
+      ModelPrediction p =
+          continuum::timed_prediction([&] { return continuum::predict_on_stress(m, rs.grid, rs.stress, fitted, "dem-stress"); });
       p.model += "@fitted";
       out.fitted_scores.push_back(score_model(dem, p, out.options));
       out.predictions.push_back(std::move(p));

@@ -339,13 +339,16 @@ StudyResult analyse_study(const std::vector<StudyRun>& runs, const StudyOptions&
     StudyFlow& f = out.flows[fi];
     ModelParams paper = f.scene.model;
     paper.scaling_A = 0.002, paper.scaling_B = 0.03;
-    f.scaling_paper = continuum::predict_on_stress("scaling", f.stress->grid, f.stress->stress, paper, "dem-stress");
+    f.scaling_paper = continuum::timed_prediction(
+        [&] { return continuum::predict_on_stress("scaling", f.stress->grid, f.stress->stress, paper, "dem-stress"); });
     f.scaling_paper.model = "scaling@paper";
     if (out.flows.size() < 2) continue;  // nothing to fit on
     const ModelParams p = fitted_params(int(fi), &f.left_out_parameters, nullptr, nullptr);
     for (const auto& m : left_out_models()) {
-      ModelPrediction pred = continuum::predict_on_stress(m, f.stress->grid, f.stress->stress, p, "dem-stress", {},
-                                                          f.stress->dv.empty() ? nullptr : &f.stress->dv);
+      ModelPrediction pred = continuum::timed_prediction([&] {
+        return continuum::predict_on_stress(m, f.stress->grid, f.stress->stress, p, "dem-stress", {},
+                                            f.stress->dv.empty() ? nullptr : &f.stress->dv);
+      });
       pred.model += "@others";
       f.left_out_scores.push_back(score_model(f.run->data.profiles, pred, f.compare.options));
       f.left_out_predictions.push_back(std::move(pred));

@@ -11,6 +11,7 @@
 #include "continuum/model.h"
 #include "continuum/scaling_model.h"
 #include "core/error.h"
+#include "core/statistics.h"
 
 namespace nlgran::continuum {
 
@@ -106,6 +107,24 @@ ModelPrediction predict_on_stress(const Model& model, const Grid& grid, const St
       out.diffusivity_dv[i] = law.above_yield(stress.mu[i]) ? 0.1 * (*dv)[i] : out.diffusivity[i];
   }
   out.runtime_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+ModelPrediction timed_prediction(const std::function<ModelPrediction()>& predict) {
+  constexpr double kRepeatBelow = 10e-3, kRepeatFor = 2e-3;
+  constexpr int kMinRepeats = 5, kMaxRepeats = 200;
+  ModelPrediction out = predict();
+  out.first_runtime_seconds = out.runtime_seconds;
+  out.runtime_repeats = 0;
+  if (out.first_runtime_seconds >= kRepeatBelow) return out;
+  std::vector<double> times;
+  double spent = 0;
+  while (int(times.size()) < kMaxRepeats && (int(times.size()) < kMinRepeats || spent < kRepeatFor)) {
+    times.push_back(predict().runtime_seconds);
+    spent += times.back();
+  }
+  out.runtime_seconds = median(times);
+  out.runtime_repeats = int(times.size());
   return out;
 }
 

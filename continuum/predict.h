@@ -6,6 +6,7 @@
 //   vx(y) = integral from the bottom wall of the signed shear rate (trapezoid), vx(bottom) = 0;
 //   D = k_D d^2 shear rate; with dv known, also 0.1 dv d above yield (k_D d^2 shear rate below).
 // Units: d = rho = P_w = 1.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,15 @@ ModelPrediction predict_on_stress(const Model& model, const Grid& grid, const St
 ModelPrediction predict_plane_shear_gravity(const Model& model, const Grid& grid, double phi, double gravity,
                                             double wall_velocity, const ModelParams& params,
                                             const PredictOptions& options = {});
+
+/// `predict()` once for the result, timed as a user's repeated or in-process use of the model
+/// sees it: when that call took under 10 ms, it is repeated (at least 5 times and for 2 ms, at
+/// most 200 times) and runtime_seconds becomes the median of the repeats' own runtime_seconds
+/// (runtime_repeats of them). The first call keeps its time in first_runtime_seconds: in a fresh
+/// process it also pays for every page of memory and code it touches first (one page fault
+/// cost 11 us on the 2-core VM this was measured on), which made a model's recorded time depend
+/// on the order the models ran in. A slower first call is not repeated (runtime_repeats 0).
+ModelPrediction timed_prediction(const std::function<ModelPrediction()>& predict);
 
 /// The scene's statics for any geometry (PS: uniform mu = mu_s + b I), on a uniform grid of
 /// `cells` over [0, H].

@@ -19,7 +19,9 @@ struct ModelPrediction {
   std::map<std::string, double> stats;       ///< solver statistics: steps, newton_iterations, residual, ...
   std::map<std::string, double> parameters;  ///< every number the model used
   std::map<std::string, std::string> text_parameters;
-  double runtime_seconds = 0;
+  double runtime_seconds = 0;        ///< one prediction in a warm process: median of the repeats (see below)
+  double first_runtime_seconds = 0;  ///< the first call's, which also pays for first-touched memory and code
+  int runtime_repeats = 0;           ///< repeats behind runtime_seconds; 0: the first call's time
   struct Transient {
     std::vector<double> t;         ///< t_i
     std::vector<double> fluidity;  ///< [time * nodes + node]

@@ -52,6 +52,8 @@ void write_prediction_file(const std::string& path, const Scene& scene,
         g.attribute("status", m.status);
         g.attribute("converged", std::int64_t(m.converged ? 1 : 0));
         g.attribute("runtime_seconds", m.runtime_seconds);
+        g.attribute("first_runtime_seconds", m.first_runtime_seconds);
+        g.attribute("runtime_repeats", std::int64_t(m.runtime_repeats));
         g.attribute("grid", std::int64_t(m.y.empty() ? 0 : m.y.size() - 1));
         for (const auto& [k, v] : m.stats) {
           if (is_counter_stat(k))
@@ -140,6 +142,10 @@ PredictionFile read_prediction_file(const std::string& path) {
     m.status = g.read_string_attribute("status");
     m.mode = g.read_string_attribute("mode");
     m.runtime_seconds = g.read_double_attribute("runtime_seconds");
+    // absent from older files, whose runtime_seconds was the first call's
+    m.first_runtime_seconds = g.has_attribute("first_runtime_seconds") ? g.read_double_attribute("first_runtime_seconds")
+                                                                       : m.runtime_seconds;
+    m.runtime_repeats = g.has_attribute("runtime_repeats") ? int(g.read_double_attribute("runtime_repeats")) : 0;
     out.models.push_back(std::move(m));
   }
   return out;

@@ -4,7 +4,8 @@
 //                    stress_source (dem-stress | scene-stress), run (run file, if any)
 //   /models/<model>  datasets y, mu, pressure, shear_rate, inertial_number, vx, diffusivity,
 //                    fluidity (ngf models), diffusivity_dv (when dv was known);
-//                    attrs runtime_seconds, grid, status, converged, mode, the solver statistics
+//                    attrs runtime_seconds (median of warm repeats), first_runtime_seconds,
+//                    runtime_repeats (absent from older files), grid, status, converged, mode, the solver statistics
 //                    (stat_<name>) and every parameter used (by its scene key)
 //   /models/<model>/transient   t, fluidity [time x node] (when asked)
 //   /convergence     model (one string attribute per row: model_<k>), grid, runtime_seconds,

@@ -87,7 +87,8 @@ py::dict predict(py::array_t<double, py::array::c_style | py::array::forcecast> 
     const Scene s = parse_scene(scene.str(), "nlgran.predict", SceneNeeds{false, true, false});
     const continuum::Model m = continuum::model_from_name(model);
     const continuum::RunStress rs = continuum::stress_of_profile(Y, SXY, P, s.model.grid);
-    const ModelPrediction r = continuum::predict_on_stress(m, rs.grid, rs.stress, s.model, "given-stress");
+    const ModelPrediction r =
+        continuum::timed_prediction([&] { return continuum::predict_on_stress(m, rs.grid, rs.stress, s.model, "given-stress"); });
     py::dict out;
     out["y"] = array(r.y);
     out["mu"] = array(r.mu);
@@ -100,6 +101,7 @@ py::dict predict(py::array_t<double, py::array::c_style | py::array::forcecast> 
     out["status"] = r.status;
     out["converged"] = r.converged;
     out["runtime_seconds"] = r.runtime_seconds;
+    out["first_runtime_seconds"] = r.first_runtime_seconds;
     py::dict params, stats;
     for (const auto& [k, v] : r.parameters) params[py::str(k)] = v;
     for (const auto& [k, v] : r.text_parameters) params[py::str(k)] = v;
@@ -170,6 +172,7 @@ py::dict read_prediction(const std::string& path) {
       d["status"] = m.status;
       d["mode"] = m.mode;
       d["runtime_seconds"] = m.runtime_seconds;
+      d["first_runtime_seconds"] = m.first_runtime_seconds;
       models[py::str(m.model)] = d;
     }
     out["models"] = models;

@@ -234,3 +234,58 @@ TEST_CASE("on an inclined plane the non-local models stop below a height set by 
   const double I_loc = scene.model.I_0 * excess / (scene.model.mu_2 - std::tan(22 * M_PI / 180));
   for (double I : local.inertial_number) CHECK(I == Approx(I_loc).epsilon(1e-9));
 }
+
+TEST_CASE("a model's run time is the median of warm repeats; the first call's is kept", "[continuum][predict]") {
+  // A scripted prediction: the first call reports 1 ms, the repeats 0.1, 0.2, 0.3, 0.1, ... ms.
+  int calls = 0;
+  auto scripted = [&](double first, double repeat_unit) {
+    calls = 0;
+    return [&calls, first, repeat_unit] {
+      ModelPrediction p;
+      p.status = calls == 0 ? "first" : "repeat";
+      p.runtime_seconds = calls == 0 ? first : repeat_unit * double(1 + (calls - 1) % 3);
+      ++calls;
+      return p;
+    };
+  };
+  // repeats until 2 ms are spent: 0.6 ms per three, 1.9 ms after ten, 2.1 ms after eleven
+  ModelPrediction p = timed_prediction(scripted(1e-3, 1e-4));
+  CHECK(p.status == "first");  // the result is the first call's
+  CHECK(p.first_runtime_seconds == 1e-3);
+  CHECK(p.runtime_repeats == 11);
+  CHECK(calls == 12);
+  CHECK(p.runtime_seconds == Approx(2e-4));  // sorted 1 1 1 1 2 2 2 2 3 3 3 (x 0.1 ms)
+  // at least five repeats even when they are slow
+  p = timed_prediction(scripted(1e-3, 1e-3));
+  CHECK(p.runtime_repeats == 5);
+  CHECK(p.runtime_seconds == Approx(2e-3));
+  // at most 200 repeats
+  p = timed_prediction(scripted(1e-3, 1e-9));
+  CHECK(p.runtime_repeats == 200);
+  // a first call of 10 ms or more is not repeated
+  p = timed_prediction(scripted(0.02, 1e-4));
+  CHECK(calls == 1);
+  CHECK(p.runtime_repeats == 0);
+  CHECK(p.runtime_seconds == 0.02);
+  CHECK(p.first_runtime_seconds == 0.02);
+}
+
+TEST_CASE("a timed prediction is the model's prediction, with its run times in the file", "[continuum][predict][io]") {
+  Scene scene = walled_scene(Geometry::poiseuille, 40, 0.036, 0);
+  scene.source_text = "geometry = \"poiseuille\"\n";
+  const ModelPrediction direct = predict_from_scene("ngf", scene, 200);
+  const ModelPrediction timed = timed_prediction([&] { return predict_from_scene("ngf", scene, 200); });
+  CHECK(timed.shear_rate == direct.shear_rate);
+  CHECK(timed.fluidity == direct.fluidity);
+  REQUIRE(timed.runtime_repeats >= 5);
+  CHECK(timed.runtime_seconds > 0);
+  CHECK(timed.first_runtime_seconds > 0);
+  const std::string path = "test_prediction_runtime.h5";
+  write_prediction_file(path, scene, "scene-stress", "", {timed}, {});
+  const PredictionFile f = read_prediction_file(path);
+  REQUIRE(f.models.size() == 1);
+  CHECK(f.models[0].runtime_seconds == timed.runtime_seconds);
+  CHECK(f.models[0].first_runtime_seconds == timed.first_runtime_seconds);
+  CHECK(f.models[0].runtime_repeats == timed.runtime_repeats);
+  std::remove(path.c_str());
+}
