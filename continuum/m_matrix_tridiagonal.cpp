@@ -23,8 +23,10 @@ TridiagonalSolveStatus solve_m_matrix_tridiagonal(const MMatrixTridiagonal& sys,
 
   g.assign(n, 0.0);
   ws.pivot.resize(n);
+  ws.inverse_pivot.resize(n);
   ws.rhs.resize(n);
   double* pivot = ws.pivot.data();
+  double* inverse = ws.inverse_pivot.data();
   double* rhs = ws.rhs.data();
   const double inf = std::numeric_limits<double>::infinity();
   const std::size_t first = sys.first_value ? 1 : 0;
@@ -46,16 +48,21 @@ TridiagonalSolveStatus solve_m_matrix_tridiagonal(const MMatrixTridiagonal& sys,
     }
     const double k_right = i + 1 < n ? sys.conductance[i] : 0.0;
     pivot[i] = k_right + e;
+    // The reciprocal once, off the chains through g and r (a division costs ~3x a product);
+    // a subnormal pivot keeps the division (its reciprocal would overflow).
+    inverse[i] = pivot[i] >= std::numeric_limits<double>::min() ? 1.0 / pivot[i] : 0.0;
     rhs[i] = r;
     e_prev = e;
-    r_over_pivot_prev = pivot[i] > 0 ? r / pivot[i] : 0.0;
+    r_over_pivot_prev = inverse[i] > 0 ? r * inverse[i] : pivot[i] > 0 ? r / pivot[i] : 0.0;
   }
   // Back substitution. A zero pivot closes a chain of nodes with no reaction and no fixed value
   // (a Neumann Laplacian alone): g is undetermined there up to a constant; we take g = 0.
   TridiagonalSolveStatus status;
   for (std::size_t i = last + 1; i-- > first;) {
     const double num = rhs[i] + (i + 1 < n ? sys.conductance[i] * g[i + 1] : 0.0);
-    if (pivot[i] > 0) {
+    if (inverse[i] > 0) {
+      g[i] = num * inverse[i];
+    } else if (pivot[i] > 0) {
       g[i] = num / pivot[i];
     } else {
       g[i] = 0.0;

@@ -27,7 +27,7 @@ struct TridiagonalSolveStatus {
 
 /// Buffers of the elimination, kept between solves of the same size (no allocation then).
 struct TridiagonalWorkspace {
-  std::vector<double> pivot, rhs;
+  std::vector<double> pivot, inverse_pivot, rhs;
 };
 
 /// Solve into g (resized to n). Throws std::invalid_argument on negative or non-finite input.

@@ -5,7 +5,10 @@
 #include <cmath>
 #include <random>
 
+#include <Eigen/Dense>
+
 #include "continuum/fluidity_steady.h"
+#include "continuum/m_matrix_tridiagonal.h"
 
 using namespace nlgran::continuum;
 
@@ -208,4 +211,55 @@ TEST_CASE("a flow of height 1e4 d is solved on a coarse and a fine grid", "[cont
     }
     CHECK(creeping);
   }
+}
+
+TEST_CASE("the tridiagonal M-matrix solve agrees with a dense LU solve", "[continuum][ngf]") {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int trial = 0; trial < 20; ++trial) {
+    const std::size_t n = 2 + std::size_t(trial) * 7;
+    MMatrixTridiagonal sys;
+    sys.conductance.resize(n - 1);
+    sys.reaction.resize(n);
+    sys.source.resize(n);
+    for (auto& k : sys.conductance) k = std::pow(10.0, 4 * u(rng) - 2);
+    for (auto& s : sys.reaction) s = u(rng) < 0.2 ? 0.0 : std::pow(10.0, 6 * u(rng) - 4);
+    for (auto& r : sys.source) r = u(rng);
+    if (trial % 2) sys.first_value = u(rng);
+    if (trial % 3 == 0) sys.last_value = u(rng);
+    if (!sys.first_value && !sys.last_value) sys.reaction[n / 2] = 1.0;  // regular: one reaction at least
+    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(Eigen::Index(n), Eigen::Index(n));
+    Eigen::VectorXd b = Eigen::VectorXd::Zero(Eigen::Index(n));
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto ii = Eigen::Index(i);
+      a(ii, ii) = sys.reaction[i];
+      b(ii) = sys.source[i];
+      if (i > 0) a(ii, ii) += sys.conductance[i - 1], a(ii, ii - 1) = -sys.conductance[i - 1];
+      if (i + 1 < n) a(ii, ii) += sys.conductance[i], a(ii, ii + 1) = -sys.conductance[i];
+    }
+    auto fix = [&](std::size_t i, double v) {
+      a.row(Eigen::Index(i)).setZero();
+      a(Eigen::Index(i), Eigen::Index(i)) = 1.0;
+      b(Eigen::Index(i)) = v;
+    };
+    if (sys.first_value) fix(0, *sys.first_value);
+    if (sys.last_value) fix(n - 1, *sys.last_value);
+    const Eigen::VectorXd dense = a.fullPivLu().solve(b);
+    std::vector<double> g;
+    const TridiagonalSolveStatus st = solve_m_matrix_tridiagonal(sys, g);
+    REQUIRE_FALSE(st.singular);
+    for (std::size_t i = 0; i < n; ++i) REQUIRE(g[i] == Approx(dense(Eigen::Index(i))).epsilon(1e-7).margin(1e-12));
+  }
+}
+
+TEST_CASE("a subnormal pivot in the tridiagonal solve gives the quotient, not inf", "[continuum][ngf][extreme]") {
+  // No links; reaction and source 1e-310 (below the smallest normal double): g = source / reaction = 1.
+  // A reciprocal pivot (1 / 1e-310 = inf) would give inf here.
+  MMatrixTridiagonal sys;
+  sys.conductance.assign(3, 0.0);
+  sys.reaction.assign(4, 1e-310);
+  sys.source.assign(4, 1e-310);
+  std::vector<double> g;
+  solve_m_matrix_tridiagonal(sys, g);
+  for (double v : g) REQUIRE(v == Approx(1.0).epsilon(1e-12));
 }
