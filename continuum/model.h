@@ -64,8 +64,8 @@ void take_solver_stats(const Result& r, ModelPrediction& out) {
 }
 
 /// The fluidity models' result into a prediction: g, shear rate = mu g, I = shear rate / sqrt(P)
-/// (continuum/models/ngf.cpp; ngf-dynamic uses it too).
-void take_fluidity(const ModelContext& c, const FluidityResult& r, ModelPrediction& out);
+/// (continuum/models/ngf.cpp; ngf-dynamic uses it too). Takes r's fluidity (moved, not copied).
+void take_fluidity(const ModelContext& c, FluidityResult&& r, ModelPrediction& out);
 
 /// The fluidity models' parameters and wall conditions from the [model] keys.
 inline FluidityParams fluidity_params(const ModelParams& p) { return {local_law_of(p), p.A, p.t0}; }
