@@ -12,7 +12,8 @@ Three families of damaged input, each fed to the program it belongs to:
                -> `nlgran run --resume`
 Every case must end in exit 0 with a valid output, exit 2 with one line on stderr and no output
 file, or exit 3 (a simulation that cannot go on); never a crash, never exit 1. A run that is
-still going after its time limit gets SIGINT and must stop with exit 130 within 2 s. A damaged
+still going after its time limit gets SIGINT and must stop with exit 130 within 2 s (or, if it
+was finishing, exit 0 with a valid output). A damaged
 checkpoint (bits flipped, CRC not fixed) must never give exit 0 with a result that differs from
 the unbroken run's.
 
@@ -76,7 +77,10 @@ def run(argv, expect_output=None, limit=TIME_LIMIT):
     if rc < 0:
         return "crash", rc, err
     if interrupted:
-        return ("interrupted" if rc == 130 else "exit%d" % rc), rc, err
+        # exit 0 after SIGINT: the run ended its last steps within the grace period and wrote its
+        # result (nlgran does not throw away a finished simulation); the callers check that output
+        # as for any "ok". Seen once in CI: a scene mutant that ran ~6 s, the limit.
+        return ("interrupted" if rc == 130 else "ok" if rc == 0 else "exit%d" % rc), rc, err
     if rc == 0:
         return "ok", rc, err
     if rc == 2:
