@@ -1,6 +1,7 @@
 #include "continuum/convergence.h"
 
 #include "continuum/interpolate.h"
+#include "continuum/predict.h"
 
 #include <algorithm>
 #include <chrono>
@@ -36,11 +37,11 @@ std::vector<ConvergenceRow> convergence_study(const std::string& model, const Pr
   const std::size_t rows = analytic ? grids.size() : grids.size() - 1;
   std::vector<ConvergenceRow> out;
   for (std::size_t k = 0; k < rows; ++k) {
-    ModelPrediction m;
+    const ModelPrediction m = timed_prediction([&] { return predict(grids[k]); });
     ConvergenceRow row;
     row.model = model;
     row.grid = grids[k];
-    row.runtime_seconds = time_per_solve([&] { m = predict(grids[k]); });
+    row.runtime_seconds = m.runtime_seconds;
     double err = 0, scale = 0;
     for (std::size_t i = 0; i < m.y.size(); ++i) {
       const double ref = analytic ? analytic(m.y[i]) : interpolate_linear(reference.y, reference.shear_rate, m.y[i]);

@@ -1,6 +1,7 @@
 #pragma once
 // Error against run time for a model (DESIGN 1.4, issue: `nlgran predict --convergence`): the
-// same flow on a sequence of grids; for each grid the run time per solve and the error
+// same flow on a sequence of grids; for each grid the run time of a prediction (its runtime_seconds
+// from timed_prediction, predict.h: the median of warm repeats, as every model's) and the error
 //   max_y |shear rate(y) - reference(y)| / max_y |reference|,
 // the reference being an analytic shear rate where one exists, else the finest grid
 // (interpolated linearly onto the coarser nodes); order = log2(error(N/2) / error(N)).
@@ -19,7 +20,8 @@ std::vector<ConvergenceRow> convergence_study(const std::string& model, const Pr
                                               const std::vector<int>& grids,
                                               const AnalyticShearRate& analytic = nullptr);
 
-/// The run time of one solve: repeated until at least `min_seconds` have passed; the mean.
+/// The run time of one solve: repeated until at least `min_seconds` have passed; the mean
+/// (bench_continuum's measure, for solves that are not whole predictions).
 double time_per_solve(const std::function<void()>& solve, double min_seconds = 0.02);
 
 }  // namespace nlgran::continuum
