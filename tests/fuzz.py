@@ -48,7 +48,14 @@ ap.add_argument("--scenes", type=int, default=520)
 ap.add_argument("--runs", type=int, default=80)
 ap.add_argument("--checkpoints", type=int, default=40)
 args = ap.parse_args()
-rng = random.Random(args.seed)
+rng = random.Random(args.seed)  # the checkpoint cases (run one after the other)
+
+
+def case_rng(family, k):
+    """The generator of one case of a family run by the worker threads: its own, seeded by the
+    seed, the family and the case number, so that a failure's case number reproduces it whatever
+    order the threads ran the cases in."""
+    return random.Random(f"{args.seed}/{family}/{k}")
 work = tempfile.mkdtemp(prefix="nlgran-fuzz-")
 outcomes = collections.Counter()
 failures = []
@@ -131,7 +138,7 @@ VALUES = ["0", "-1", "1", "0.5", "0.84", "0.1", "1e-300", "1e300", "nan", "inf",
           "-9223372036854775808", "0.001", "2.5", "1000", "\"\"", "0x10", "1_000", "1979-05-27"]
 
 
-def mutate_scene(text):
+def mutate_scene(text, rng):
     lines = text.splitlines()
     for _ in range(rng.choice([1, 1, 1, 2, 3])):
         op = rng.randrange(9)
@@ -180,7 +187,7 @@ for name in sorted(os.listdir(args.quick)):
 
 def scene_case(k):
     base = sorted(bases)[k % len(bases)]
-    text = mutate_scene(bases[base])
+    text = mutate_scene(bases[base], case_rng("scene", k))
     d = os.path.join(work, f"s{k}")
     os.mkdir(d)
     scene = os.path.join(d, "scene.toml")
@@ -206,7 +213,7 @@ def make_reference():
     return scene, ref
 
 
-def mutate_run_file(ref, path):
+def mutate_run_file(ref, path, rng):
     shutil.copy(ref, path)
     op = rng.randrange(8)
     if op in (0, 1):  # bytes: truncate or flip
@@ -259,7 +266,7 @@ def run_file_case(k, scene, ref):
     d = os.path.join(work, f"r{k}")
     os.mkdir(d)
     path = os.path.join(d, "damaged.h5")
-    what = mutate_run_file(ref, path)
+    what = mutate_run_file(ref, path, case_rng("run file", k))
     out = os.path.join(d, "p.h5")
     results = []
     outcome, rc, err = run(["predict", scene, "--from", path, "--models", "local,ngf", "-o", out, "--quiet"],
