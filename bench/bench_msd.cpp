@@ -1,7 +1,8 @@
 // Benchmark: memory of the MSD recording per grain (issue 15: at most 400 B per grain at 100
 // origins), and the time of its events. Synthetic random walks of `--grains` grains over a
-// measurement of `--steps` steps with the run's schedule (100 origins, 48 lags, the longest half
-// the measurement, 10 groups); prints the peak of the recorder's snapshot bytes per grain and the
+// measurement of `--steps` steps with the run's schedule (msd_schedule: 100 origins, 48 lags, the
+// longest half the measurement, lags past a tenth of it from a thinned subset of the origins,
+// 10 groups); prints the peak of the recorder's snapshot bytes per grain and the
 // mean time per event.
 //   bench_msd --grains 57845 --steps 77640 --origins 100
 #include <algorithm>
@@ -13,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "dem/flow_measurement.h"
 #include "dem/msd_recorder.h"
 
 int main(int argc, char** argv) {
@@ -29,8 +31,9 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  nlgran::dem::MsdSchedule s;
-  s.origins = origins, s.lags = 48, s.steps = steps, s.dt = 0.001288, s.min_lag = 0.01, s.strips = strips;
+  nlgran::dem::MeasurementPlan plan;
+  plan.msd_origins = origins, plan.msd_lags = 48, plan.steps = steps, plan.dt = 0.001288, plan.strips = strips;
+  const nlgran::dem::MsdSchedule s = nlgran::dem::msd_schedule(plan);  // the run's schedule
   std::mt19937_64 rng(7);
   nlgran::dem::MsdRecorder rec(s, rng);
   std::vector<double> y(static_cast<std::size_t>(grains));

@@ -29,7 +29,8 @@ double physical_memory() {
 double estimated_run_bytes(const Scene& s) {
   const double n = expected_grain_count(s);
   // MSD: a reference y per grain, and each live origin a float y and a 16-bit strip per grain;
-  // at most all origins live at once (dem/msd_recorder.h)
+  // at most all origins live at once (dem/msd_recorder.h; with the long lags thinned about a third
+  // are, but the estimate stays an upper bound)
   const double msd = 8.0 * n + 6.0 * n * double(s.measure.msd_origins);
   double frames = 0;
   if (s.measure.trajectory_every > 0)

@@ -11,7 +11,12 @@
 namespace nlgran::dem {
 
 namespace {
-MsdSchedule schedule_of(const MeasurementPlan& p) {
+/// MSD curves are trusted to a tenth of the measurement (fewer independent intervals beyond); the
+/// recorder serves these lags from every origin.
+double trusted_lag(const MeasurementPlan& p) { return 0.1 * double(p.steps) * p.dt; }
+}  // namespace
+
+MsdSchedule msd_schedule(const MeasurementPlan& p) {
   MsdSchedule s;
   s.origins = p.msd_origins;
   s.lags = p.msd_lags;
@@ -20,9 +25,9 @@ MsdSchedule schedule_of(const MeasurementPlan& p) {
   s.dt = p.dt;
   s.min_lag = std::max(p.dt, 0.01);
   s.strips = p.strips;
+  s.all_origins_until = trusted_lag(p);
   return s;
 }
-}  // namespace
 
 FlowMeasurement::FlowMeasurement(const MeasurementPlan& plan)
     : plan_(plan),
@@ -30,7 +35,7 @@ FlowMeasurement::FlowMeasurement(const MeasurementPlan& plan)
           1, std::min<std::int64_t>(std::llround(0.1 / plan.dt), plan.steps / 200 > 0 ? plan.steps / 200 : 1))),
       profiles_(plan.strips, plan.blocks, plan.length),
       rng_(plan.seed ^ 0x9e3779b97f4a7c15ULL),
-      msd_(schedule_of(plan), rng_) {}
+      msd_(msd_schedule(plan), rng_) {}
 
 void FlowMeasurement::add_sample(std::int64_t k, const StripGrid& grid, const Grains& grains,
                                  const std::vector<ContactRecord>& contacts, std::size_t counted, double y_origin) {
@@ -92,8 +97,7 @@ void FlowMeasurement::finish(RunData& data, const StripGrid& mean_grid, std::opt
   data.msd = msd_.table();
 
   const std::size_t lags = data.msd.t.size();
-  // MSD curves are trusted to a tenth of the measurement (fewer independent intervals beyond)
-  const double max_trusted_lag = 0.1 * double(plan_.steps) * plan_.dt;
+  const double max_trusted_lag = trusted_lag(plan_);
   ProfileColumn diff, diffusive, caged, alpha_min, t_min, t_max, onset_time, onset_strain, trusted;
   data.msd.alpha.assign(data.msd.value.size(), std::numeric_limits<double>::quiet_NaN());
   data.msd.alpha_err = data.msd.alpha;
@@ -109,7 +113,8 @@ void FlowMeasurement::finish(RunData& data, const StripGrid& mean_grid, std::opt
     c.caging_alpha = plan_.caging_alpha;
     if (!max_displacement.empty()) c.max_displacement = max_displacement[std::size_t(s)];
     const DiffusivityFit fit = fit_diffusivity(data.msd.t, curve, groups, c);
-    const std::int64_t count = lags ? data.msd.count[std::size_t(s) * lags + lags - 1] : 0;
+    // samples per lag: the first lag's, which every origin serves (the longest lags have fewer)
+    const std::int64_t count = lags ? data.msd.count[std::size_t(s) * lags] : 0;
     // No diffusive window (or a fit that is not positive): no estimate, NaN, rather than a number
     // that looks like one (the strip next to a wall, caged in its roughness, gave D < 0).
     const bool estimate = fit.diffusive && fit.value > 0;

@@ -31,6 +31,10 @@ struct MeasurementPlan {
   int blocks = 10;
 };
 
+/// The MSD schedule of a measurement: its origins and lags, lags from 0.01 t_i (at least a step)
+/// to half the measurement, every origin serving the lags up to a tenth of it (the trusted lags).
+MsdSchedule msd_schedule(const MeasurementPlan& plan);
+
 class FlowMeasurement {
  public:
   explicit FlowMeasurement(const MeasurementPlan& plan);

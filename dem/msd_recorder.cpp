@@ -29,17 +29,33 @@ MsdRecorder::MsdRecorder(const MsdSchedule& s, std::mt19937_64& rng) {
   std::vector<std::int64_t> origin_step(std::size_t(s.origins));
   for (auto& o : origin_step) o = s.first_step + pick(rng);
   std::sort(origin_step.begin(), origin_step.end());
+  // the stride of origins serving each lag (header): 1 up to all_origins_until and one lag past it
+  int max_stride = 1;
+  while (2 * max_stride <= std::min(kMaxOriginStride, s.origins / groups_)) max_stride *= 2;
+  const double span = double(last_origin) * s.dt;  // origins fall in [0, span]
+  std::vector<int> stride(lag_steps_.size(), 1);
+  bool past = false;
+  for (std::size_t k = 0; k < lag_steps_.size(); ++k) {
+    if (!(lag_time_[k] > s.all_origins_until)) continue;
+    if (!past) {
+      past = true;
+      continue;
+    }
+    const double fit = span > 0 ? double(s.origins) * lag_time_[k] / (4 * span) : double(max_stride);
+    while (2 * stride[k] <= std::min(double(max_stride), fit)) stride[k] *= 2;
+  }
   for (int o = 0; o < s.origins; ++o) {
     events_.push_back({origin_step[std::size_t(o)], o, -1});
-    for (std::size_t k = 0; k < lag_steps_.size(); ++k)
+    int lags = 0;
+    for (std::size_t k = 0; k < lag_steps_.size() && o % stride[k] == 0; ++k, ++lags)
       events_.push_back({origin_step[std::size_t(o)] + lag_steps_[k], o, int(k)});
+    lags_left_.push_back(lags);
   }
   std::stable_sort(events_.begin(), events_.end(), [](const Event& a, const Event& b) {
     return a.step != b.step ? a.step < b.step : a.lag < b.lag;  // snapshots before lags
   });
   snapshot_y_.resize(std::size_t(s.origins));
   snapshot_strip_.resize(std::size_t(s.origins));
-  lags_left_.assign(std::size_t(s.origins), int(lag_steps_.size()));
   sum_.assign(std::size_t(groups_) * (strips_ + 1) * lag_time_.size(), 0.0);
   count_.assign(sum_.size(), 0);
 }
@@ -86,6 +102,13 @@ void MsdRecorder::process(std::int64_t step, const std::vector<double>& y_unwrap
       std::vector<std::int16_t>().swap(snapshot_strip_[o]);
     }
   }
+}
+
+std::vector<int> MsdRecorder::origins_per_lag() const {
+  std::vector<int> n(lag_time_.size(), 0);
+  for (const Event& e : events_)
+    if (e.lag >= 0) ++n[std::size_t(e.lag)];
+  return n;
 }
 
 MsdTable MsdRecorder::table() const {

@@ -5,12 +5,20 @@
 // Only the positions at the M origins are stored (freed after the origin's last lag), never a
 // trajectory. Origins are dealt into `groups` groups so that the diffusivity fit can be repeated
 // per group for an error bar.
+// Long lags from fewer origins: every origin serves every lag up to `all_origins_until` and the
+// first lag past it (the diffusivity fit's trusted lags and the neighbour its local exponent
+// reads). A longer lag t is served by every s-th origin in time order, s the largest power of two
+// that keeps those origins' mean spacing within t / 4 (at most 8, and at most the origins per
+// group, so that every group keeps an origin at every lag): windows that far apart and that long
+// overlap by more than 3/4, so the dropped origins added little that the kept ones do not carry.
+// An origin is freed after its own last lag: with 100 origins over half the measurement, some 30
+// are live at mid-measurement instead of all 100.
 // Storage: each grain's y at the first origin in double (8 B per grain), and per live origin the
-// grain's y relative to that reference in float and its strip in 16 bits (6 B per grain): at mid-
-// measurement all 100 origins are live, 608 B per grain (bench_msd) instead of 1200 with double y
-// and int strips. The relative float keeps the displacement's error at |y0 - y_ref| 2^-24 (6e-7 d after a
-// wander of 10 d), so a creeping grain keeps its precision: in test_msd, grains 500 d from the
-// cell moving 1e-6 d in the smallest lag give the exact MSD to 1.7e-6 (relative).
+// grain's y relative to that reference in float and its strip in 16 bits (6 B per grain): 608 B
+// per grain at 100 live origins, ~230 B with the long lags thinned (bench_msd). The relative
+// float keeps the displacement's error at |y0 - y_ref| 2^-24 (6e-7 d after a wander of 10 d), so
+// a creeping grain keeps its precision: in test_msd, grains 500 d from the cell moving 1e-6 d in
+// the smallest lag give the exact MSD to 1.7e-6 (relative).
 #include <cstdint>
 #include <limits>
 #include <random>
@@ -29,6 +37,9 @@ struct MsdSchedule {
   double dt = 1;
   double min_lag = 0.01;        ///< t_i
   double max_lag = 0;           ///< t_i; 0 = half the measurement
+  /// t_i; lags up to this (and the first past it) from every origin, longer ones from a thinned
+  /// subset (infinite: every origin at every lag)
+  double all_origins_until = std::numeric_limits<double>::infinity();
   int strips = 1;
   int groups = 10;
 };
@@ -56,8 +67,12 @@ class MsdRecorder {
       b += snapshot_y_[o].capacity() * sizeof(float) + snapshot_strip_[o].capacity() * sizeof(std::int16_t);
     return b;
   }
+  /// Origins serving each lag [lag] (each origin serves a first run of the lags).
+  std::vector<int> origins_per_lag() const;
   /// The most strips the 16-bit snapshots can hold.
   static constexpr int kMaxStrips = std::numeric_limits<std::int16_t>::max();
+  /// The sparsest thinning of the long lags: every 8th origin.
+  static constexpr int kMaxOriginStride = 8;
   int groups() const { return groups_; }
   int strips() const { return strips_; }
 

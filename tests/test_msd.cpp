@@ -1,8 +1,10 @@
 // The MSD recorder and the diffusivity fit on synthetic trajectories of known diffusivity.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "dem/diffusivity_fit.h"
 #include "dem/msd_recorder.h"
@@ -164,4 +166,91 @@ TEST_CASE("the compact snapshots keep the MSD of slow grains far from the cell",
   INFO("largest relative error of the MSD " << worst << " (smallest lag " << t.t[0] << ")");
   CHECK(worst < 1e-5);  // measured 1.7e-6: the float rounding of y0 - y_ref, averaged over grains and origins
   CHECK(rec.snapshot_bytes() <= std::size_t(grains) * sizeof(double) + 16);  // all origins done: only the reference
+}
+
+TEST_CASE("long lags from a thinned subset of origins: trusted lags unchanged, long ones as precise", "[msd]") {
+  // Brownian walkers (D = 0.02) in 4 strips, the run's schedule (100 origins, 48 lags to half the
+  // measurement, 10 groups), recorded twice from the same origin times: with every origin at every
+  // lag, and with the lags past a tenth of the measurement thinned. The thinned recorder must give
+  // the same bits wherever every origin serves, keep an origin of every group at every lag, hold
+  // well under half the memory, and scatter at the long lags hardly more (std over 24 independent
+  // sets of trajectories, the same trajectories for both recorders). Measured: 272 B per grain
+  // against 608 B, the scatter's ratio at most 1.016.
+  const int grains = 200, sets = 24;
+  const double dt = 0.01, D = 0.02;
+  const std::int64_t steps = 20000;  // 200 t_i
+  MsdSchedule all;
+  all.origins = 100, all.lags = 48, all.steps = steps, all.dt = dt, all.min_lag = 0.01, all.strips = 4;
+  MsdSchedule thin = all;
+  thin.all_origins_until = 0.1 * double(steps) * dt;
+  std::vector<std::vector<double>> last_all, last_thin;  // [set][lag] bulk MSD
+  std::vector<int> served;
+  std::size_t peak_all = 0, peak_thin = 0;
+  for (int set = 0; set < sets; ++set) {
+    std::mt19937_64 pick_a(100 + set), pick_b(100 + set), walk(900 + set);
+    MsdRecorder a(all, pick_a), b(thin, pick_b);
+    if (set == 0) served = b.origins_per_lag();
+    std::normal_distribution<double> normal(0, std::sqrt(2 * D * dt));
+    std::uniform_real_distribution<double> start(0, 4);
+    std::vector<double> y(grains);
+    std::vector<int> strip(grains);
+    for (auto& v : y) v = start(walk);
+    for (std::int64_t k = 0; k <= steps; ++k) {
+      for (int i = 0; i < grains; ++i) {
+        const double v = y[std::size_t(i)];
+        strip[std::size_t(i)] = v >= 0 && v < 4 ? int(v) : -1;
+      }
+      REQUIRE(a.next_step() <= b.next_step());  // the thinned events are a subset
+      if (a.next_step() == k) a.process(k, y, strip);
+      if (b.next_step() == k) b.process(k, y, strip);
+      peak_all = std::max(peak_all, a.snapshot_bytes()), peak_thin = std::max(peak_thin, b.snapshot_bytes());
+      for (auto& v : y) v += normal(walk);
+    }
+    const nlgran::MsdTable ta = a.table(), tb = b.table();
+    REQUIRE(ta.t == tb.t);
+    const std::size_t nl = ta.t.size();
+    REQUIRE(served.size() == nl);
+    for (std::size_t k = 0; k < nl; ++k) {
+      if (served[k] != all.origins) continue;
+      CHECK(ta.bulk_value[k] == tb.bulk_value[k]);
+      for (int s = 0; s < 4; ++s) {
+        CHECK(ta.value[std::size_t(s) * nl + k] == tb.value[std::size_t(s) * nl + k]);
+        CHECK(ta.count[std::size_t(s) * nl + k] == tb.count[std::size_t(s) * nl + k]);
+      }
+    }
+    for (int g = 0; g < b.groups(); ++g)
+      for (double v : b.group_curve(g, -1)) REQUIRE(std::isfinite(v));
+    last_all.push_back(ta.bulk_value), last_thin.push_back(tb.bulk_value);
+  }
+  // which lags are served by all: every trusted lag and the one past them, then fewer, never
+  // fewer than every 8th origin
+  const std::size_t nl = served.size();
+  std::size_t full = 0;
+  while (full < nl && served[full] == all.origins) ++full;
+  std::mt19937_64 any(1);
+  const std::vector<double> lag = MsdRecorder(all, any).lag_times();
+  CHECK(lag[full - 1] > thin.all_origins_until);
+  CHECK(lag[full - 2] <= thin.all_origins_until);
+  CHECK(full < nl);
+  for (std::size_t k = full; k < nl; ++k) {
+    CHECK(served[k] <= served[k - 1]);
+    CHECK(served[k] >= all.origins / MsdRecorder::kMaxOriginStride);
+  }
+  CHECK(served.back() <= (all.origins + 7) / 8);
+  INFO("peak snapshot bytes per grain: every origin " << double(peak_all) / grains << ", thinned "
+                                                      << double(peak_thin) / grains);
+  CHECK(double(peak_thin) / grains <= 400);  // issue 15's target; 608 B with every origin at every lag
+  CHECK(double(peak_all) / grains > 600);
+  // scatter at each thinned lag, and the mean against 2 D t
+  double worst = 0;
+  for (std::size_t k = full; k < nl; ++k) {
+    double ma = 0, mb = 0, va = 0, vb = 0;
+    for (int s = 0; s < sets; ++s) ma += last_all[s][k] / sets, mb += last_thin[s][k] / sets;
+    for (int s = 0; s < sets; ++s)
+      va += std::pow(last_all[s][k] - ma, 2) / (sets - 1), vb += std::pow(last_thin[s][k] - mb, 2) / (sets - 1);
+    worst = std::max(worst, std::sqrt(vb / va));
+    CHECK(std::fabs(mb - 2 * D * lag[k]) < 3.5 * std::sqrt(vb / sets));
+  }
+  INFO("largest ratio of the scatter, thinned / every origin: " << worst);
+  CHECK(worst < 1.25);  // measured 1.016
 }
