@@ -2,7 +2,8 @@
 // The one driver of every geometry: the phases of a run written once.
 //   packing and build (the geometry's) -> compaction under P_w without the drive (until the
 //   controlled normal stress has stayed within 2% of P_w in window means over 1 t_i for 10 t_i,
-//   at least the geometry's minimum, at most 400 t_i) -> start of the drive -> warm-up ->
+//   at least the geometry's minimum, at most 400 t_i; stepped at 0.08 of the collision time, or
+//   the run's dt if larger) -> start of the drive -> warm-up ->
 //   measurement (strip profiles and contacts every sample, the MSD on the fly, the series) ->
 //   results. Checkpoints are offered every 256 steps after the compaction; progress is reported
 //   at most every 0.5 s; the guards run after every step.
@@ -83,12 +84,12 @@ inline MeasurementEnd bounded_measurement_end(double width, double extent, int s
 /// Where the run is, for the guards' messages.
 struct GuardContext {
   std::int64_t step = 0;
-  double dt = 0;
+  double time = 0;  ///< t_i since the start of the compaction
   double max_overlap = 0.1;  ///< d
   /// Throws SimulationError "step N (t = T t_i): what".
   [[noreturn]] void fail(const std::string& what) const {
     std::ostringstream o;
-    o << "step " << step << " (t = " << double(step) * dt << " t_i): " << what;
+    o << "step " << step << " (t = " << time << " t_i): " << what;
     throw SimulationError(o.str());
   }
 };
@@ -116,6 +117,13 @@ class Driver final : public Simulation {
       throw InputError(scene_.source_path + ": " + e.what());
     }
     geometry_.initialised(engine_);
+    // The compaction has to find a packing at rest under P_w, not to follow a trajectory: it steps
+    // at kCompactionDtFraction of the collision time (velocity Verlet is stable to ~0.3 of it for
+    // a grain among its contacts). Measured against the run's dt (0.02) on PS of 3.6k grains: 16 and
+    // 16 windows of 1 t_i (23 and 25 with the slower PS pressure control of before), the cell
+    // height within 0.06%, in a quarter of the steps.
+    const double run_dt = engine_.dt;
+    engine_.dt = std::max(run_dt, kCompactionDtFraction * collision_time(engine_.law));
     const std::int64_t per_window = std::max<std::int64_t>(1, std::llround(1.0 / engine_.dt));
     int calm = 0;
     for (int window = 0; window < 400 && (calm < 10 || window < G::kMinCompactionWindows); ++window) {
@@ -130,6 +138,9 @@ class Driver final : public Simulation {
     if (calm < 10)
       warnings_.push_back(std::string("compaction did not settle within 400 t_i (") + G::kCompactionStress +
                           " off by more than 2%)");
+    compaction_steps_ = steps_done_;
+    compaction_time_ = double(steps_done_) * engine_.dt;
+    engine_.dt = run_dt;
     prepared_ = true;
   }
 
@@ -138,9 +149,9 @@ class Driver final : public Simulation {
     const std::int64_t meas_steps = measured_steps();
     ProgressReporter reporter(progress, steps_done_);
     auto report = [&](const char* phase, double fraction, bool force) {
-      reporter(phase, fraction, force, steps_done_, engine_.dt, engine_.grains.size());
+      reporter(phase, fraction, force, steps_done_, simulated_time(), engine_.grains.size());
     };
-    auto checkpoint = [&] { offer_checkpoint(*this, hook, elapsed_before_, reporter.elapsed(), steps_done_, engine_.dt); };
+    auto checkpoint = [&] { offer_checkpoint(*this, hook, elapsed_before_, reporter.elapsed(), steps_done_, simulated_time()); };
     report("compaction", 0, true);
     prepare(hook.stop);
     start_drive();
@@ -291,6 +302,7 @@ class Driver final : public Simulation {
 
  private:
   static constexpr int kBlocks = 10;
+  static constexpr double kCompactionDtFraction = 0.08;  ///< of the collision time
 
   std::int64_t measured_steps() const {
     return std::max<std::int64_t>(1, std::llround(scene_.run.duration / engine_.dt));
@@ -298,6 +310,8 @@ class Driver final : public Simulation {
   MeasurementPlan plan(std::int64_t meas_steps) const {
     return measurement_plan(scene_, strips_, meas_steps, engine_.dt, kBlocks);
   }
+  /// t_i since the start of the compaction (the compaction steps at its own dt).
+  double simulated_time() const { return compaction_time_ + double(steps_done_ - compaction_steps_) * engine_.dt; }
   void start_drive() {
     if (driving_) return;
     geometry_.start_drive(engine_, !given_configuration_);
@@ -329,7 +343,7 @@ class Driver final : public Simulation {
     extent_sum_ += geometry_.extent(engine_);
     ++samples_;
     if (k % series_every == 0) {
-      series_["t"].push_back(double(steps_done_) * engine_.dt);
+      series_["t"].push_back(simulated_time());
       geometry_.add_series(engine_, series_);
     }
   }
@@ -344,7 +358,8 @@ class Driver final : public Simulation {
                                                                           std::end(G::kSteadiness)));
     data.steady = steady(data.steadiness);
     add_steadiness_warnings(data.steadiness, warnings);
-    data.stats = run_stats(steps_done_, n, engine_.grains.size() - n, engine_.dt, meas_steps, wall_seconds, threads);
+    data.stats = run_stats(steps_done_, n, engine_.grains.size() - n, engine_.dt, simulated_time(), meas_steps,
+                           wall_seconds, threads);
     data.warnings = warnings;
     return data;
   }
@@ -389,7 +404,7 @@ class Driver final : public Simulation {
     engine_.template step<kRecord>(y_scale);
     geometry_.after_step(engine_);
     ++steps_done_;
-    const GuardContext at{steps_done_, engine_.dt};
+    const GuardContext at{steps_done_, simulated_time()};
     if (!std::isfinite(engine_.kinetic_yy)) at.fail("a grain velocity became NaN or inf");
     if (engine_.max_overlap > at.max_overlap) {
       std::ostringstream o;
@@ -403,7 +418,7 @@ class Driver final : public Simulation {
   template <class A>
   void state(A& a) {
     a.tag(G::kTag);
-    a.io(prepared_), a.io(driving_), a.io(steps_done_), a.io(warnings_);
+    a.io(prepared_), a.io(driving_), a.io(steps_done_), a.io(compaction_steps_), a.io(compaction_time_), a.io(warnings_);
     archive_rng(a, rng_);
     engine_.state(a);
     geometry_.state(a);
@@ -419,6 +434,8 @@ class Driver final : public Simulation {
   std::mt19937_64 rng_;
   bool prepared_ = false, driving_ = false;
   std::int64_t steps_done_ = 0;
+  std::int64_t compaction_steps_ = 0;  ///< steps of the compaction, at its own dt
+  double compaction_time_ = 0;         ///< t_i of the compaction
   std::vector<std::string> warnings_;
   // where the run is (checkpointed with the rest)
   std::int64_t warm_done_ = 0, meas_done_ = 0;

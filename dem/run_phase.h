@@ -26,15 +26,15 @@ class ProgressReporter {
   ProgressReporter(const ProgressCallback& callback, std::int64_t steps_done)
       : callback_(callback), start_(Clock::now()), last_(start_), steps_at_last_(steps_done) {}
 
-  void operator()(const char* phase, double done_fraction, bool force, std::int64_t steps_done, double dt,
-                  std::size_t grains) {
+  void operator()(const char* phase, double done_fraction, bool force, std::int64_t steps_done,
+                  double simulated_time, std::size_t grains) {
     if (!callback_) return;
     const double since = seconds(last_);
     if (!force && since < 0.5) return;
     RunProgress p;
     p.phase = phase;
     p.fraction = done_fraction;
-    p.simulated_time = double(steps_done) * dt;
+    p.simulated_time = simulated_time;
     p.particle_steps_per_second = since > 0 ? double(grains) * double(steps_done - steps_at_last_) / since : 0;
     const double elapsed = seconds(start_);
     p.seconds_left = done_fraction > 0 ? elapsed * (1 - done_fraction) / done_fraction : 0;
@@ -82,7 +82,7 @@ inline void start_measurement(std::optional<FlowMeasurement>& m, const Scene& sc
 /// RunStopped when the hook asks to stop.
 template <class Driver>
 void offer_checkpoint(const Driver& driver, const CheckpointHook& hook, double& elapsed_before, double elapsed_now,
-                      std::int64_t steps_done, double dt) {
+                      std::int64_t steps_done, double simulated_time) {
   if (!hook.due || !hook.due()) return;
   const double before = elapsed_before;
   elapsed_before = before + elapsed_now;
@@ -92,20 +92,20 @@ void offer_checkpoint(const Driver& driver, const CheckpointHook& hook, double& 
   hook.write(w);
   if (hook.stop && hook.stop()) {
     std::ostringstream o;
-    o << "stopped at t = " << double(steps_done) * dt << " t_i (step " << steps_done << ")";
+    o << "stopped at t = " << simulated_time << " t_i (step " << steps_done << ")";
     throw RunStopped(o.str());
   }
 }
 
 /// The statistics of a finished run; `grains` flowing, `wall_grains` immobile (both stepped).
 inline RunStats run_stats(std::int64_t steps, std::size_t grains, std::size_t wall_grains, double dt,
-                          std::int64_t measured_steps, double wall_seconds, int threads) {
+                          double simulated_time, std::int64_t measured_steps, double wall_seconds, int threads) {
   RunStats r;
   r.steps = steps;
   r.grains = std::int64_t(grains);
   r.wall_grains = std::int64_t(wall_grains);
   r.dt = dt;
-  r.simulated_time = double(steps) * dt;
+  r.simulated_time = simulated_time;
   r.measured_time = double(measured_steps) * dt;
   r.wall_seconds = wall_seconds;
   r.threads = threads;

@@ -3,7 +3,7 @@
 //
 // Pressure control (affine): dH/dt = H (sigma_yy - P_w) / (E tau_p), sigma_yy the instantaneous
 // contact + kinetic stress, E = stiffness; positions rescaled with H. It has no steady bias: H is
-// bounded, so the time average of sigma_yy - P_w vanishes. tau_p = 1 t_i in shear, 0.2 t_i in the
+// bounded, so the time average of sigma_yy - P_w vanishes. tau_p = 1 t_i in shear, 0.02 t_i in the
 // compaction; the relative change of H per step is capped at 1e-4.
 // The packing fills box.packing_fraction of L x H (periodic in y); the shear starts with the
 // affine velocity profile imposed. Profiles: strips of the cell height over the strip count,
@@ -141,7 +141,10 @@ class PlaneShearGeometry {
   }
 
   static constexpr double kShearPressureTime = 1.0;       // tau_p in shear, t_i
-  static constexpr double kCompactionPressureTime = 0.2;  // tau_p in the compaction, t_i
+  // tau_p in the compaction, t_i. The loose packing's stress lags its height (grains rearrange
+  // under the load): at 0.2 t_i the window stress came within 2% after 15 t_i (3.6k grains) and
+  // 20 t_i (57.8k); at 0.02 t_i after 6 and 7 t_i, to the same height within 0.05%.
+  static constexpr double kCompactionPressureTime = 0.02;
   // In shear the height also responds over a fixed strain: dlnH/dt gets (sigma_yy - 1) c I. The
   // pressure's sensitivity to density falls with I (d ln P / d ln phi ~ 320 at I = 0.01, ~25 at
   // I = 0.2), so with 1/(E tau_p) alone the height relaxed in ~3 t_i at I = 0.01 but ~40 t_i at
