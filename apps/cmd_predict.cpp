@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "apps/commands.h"
 #include "apps/prediction_plots.h"
@@ -68,20 +69,21 @@ int predict_command(const PredictCliOptions& o) {
     }
   };
   const char* mode = given ? "given-stress" : "dem-stress";
-  auto predict_one = [&](continuum::Model m, int n) {
+  // the stress on the grid once: timed_prediction may repeat a prediction up to 200 times
+  std::optional<continuum::RunStress> stress;
+  if (from_run || given) stress = run_stress(cells);
+  auto predict_one = [&](continuum::Model m) {
     try {
-      if (from_run || given) {
-        const continuum::RunStress rs = run_stress(n);
-        return continuum::predict_on_stress(m, rs.grid, rs.stress, scene.model, mode, popt,
-                                            rs.dv.empty() ? nullptr : &rs.dv);
-      }
-      return continuum::predict_from_scene(m, scene, n, popt);
+      if (stress)
+        return continuum::predict_on_stress(m, stress->grid, stress->stress, scene.model, mode, popt,
+                                            stress->dv.empty() ? nullptr : &stress->dv);
+      return continuum::predict_from_scene(m, scene, cells, popt);
     } catch (const std::invalid_argument& e) {
       throw InputError(o.scene + ": model " + continuum::model_name(m) + ": " + e.what());
     }
   };
   std::vector<ModelPrediction> predictions;
-  for (auto m : models) predictions.push_back(continuum::timed_prediction([&] { return predict_one(m, cells); }));
+  for (auto m : models) predictions.push_back(continuum::timed_prediction([&] { return predict_one(m); }));
 
   std::vector<ConvergenceRow> convergence;
   if (o.convergence) {

@@ -5,12 +5,15 @@
 # REFERENCE: nlgran's run of SCENE (made here on 2 threads when not given).
 # Walled flows (PSG, PF): over the strips more than 2 d from the walls, I(y) within an RMS of log10
 # ratio 0.1 and D(y) within an RMS of 2 combined errors; mu, sigma_yy, phi, vx are reported.
-# PS: bulk I within 5%,
+# PS: bulk I within 5% (8% in the small case),
 # sigma_yy within 1%, phi within 0.5%, D within twice the combined error, I(y) within an RMS of log10
 # ratio 0.1. Bulk mu: within 3% with --strict (the validation case, PS H = L = 40: errors 0.3%),
 # within 5% in the small case of the default suite: one 402-grain run resolves no better (measured:
 # mu of nine runs of the quick PS, six nlgran and three LAMMPS from different packings, spans
-# 0.3194-0.3357, and its block error understates that scatter by about 1.3x).
+# 0.3194-0.3357, and its block error understates that scatter by about 1.3x). Bulk I alike: in twelve
+# nlgran runs of the quick PS (six seeds under each of two compaction protocols) it spans
+# 0.0483-0.0523 (standard deviation 2.5%, so two runs differ by more than 5% about one time in six);
+# with 5% the small case failed once at nlgran 0.0488, LAMMPS 0.0514, both inside that span.
 # Skipped (exit 77) without LAMMPS and mpirun.
 set -u
 nlgran=$1 scene=$2 reference=${3:-} strict=${4:-}
@@ -54,7 +57,8 @@ y = a["profiles/y"][:]
 if geometry == "plane_shear":
     keep = np.ones(len(y), bool)
     def bulk(f, q): return f["bulk/" + q][()], f["bulk/" + q + "_err"][()]
-    for q, tol in (("mu", 0.03 if strict else 0.05), ("inertial_number", 0.05), ("sigma_yy", 0.01), ("phi", 0.005)):
+    for q, tol in (("mu", 0.03 if strict else 0.05), ("inertial_number", 0.05 if strict else 0.08), ("sigma_yy", 0.01),
+                   ("phi", 0.005)):
         (x, ex), (v, ev) = bulk(a, q), bulk(b, q)
         rel, z = v / x - 1, abs(v - x) / np.hypot(ex, ev)
         ok = abs(rel) <= tol

@@ -4,9 +4,11 @@
 
 #include <atomic>
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <vector>
 
 #include "core/scene.h"
+#include "dem/contact_law.h"
 #include "dem/simulation.h"
 #include "dem/team_progress.h"
 
@@ -132,6 +134,22 @@ TEST_CASE("a short run produces every profile with error bars and counts", "[pla
   CHECK(data.bulk.at("mu").err > 0);
   CHECK(data.stats.grains > 100);
   CHECK(data.msd.t.size() > 10);
+  // the time base: the compaction (at least 10 windows of about 1 t_i) stepped at four times the
+  // run's dt, then the warm-up and the measurement at the run's dt; the series' times end at the
+  // run's end and are spaced by whole run steps
+  const double dt = nlgran::dem::time_step(scene);
+  CHECK(data.stats.dt == dt);
+  const double compaction = data.stats.simulated_time - scene.run.warmup - scene.run.duration;
+  CHECK(compaction > 9.9);
+  const double run_steps = std::round((scene.run.warmup + scene.run.duration) / dt);
+  CHECK(double(data.stats.steps) - run_steps == Approx(compaction / (4 * dt)).margin(1.5));  // rounding of the phases
+  const auto& t = data.series.at("t");
+  REQUIRE(t.size() > 2);
+  CHECK(t.back() <= data.stats.simulated_time + 1e-9);
+  CHECK(t.back() > data.stats.simulated_time - 0.5);
+  CHECK(t.front() > compaction + scene.run.warmup - 1e-9);
+  const double spacing = (t[1] - t[0]) / dt;
+  CHECK(std::fabs(spacing - std::round(spacing)) < 1e-6);
   // the whole-cell stress is the mean of the strip stresses (equal strips): in particular the
   // kinetic part counts fluctuations about each strip's mean flow, not the shear flow itself
   for (const char* name : {"sigma_xx", "sigma_xy", "sigma_yy"}) {
