@@ -276,6 +276,11 @@ class Driver final : public Simulation {
     if (!r.at_end()) throw InputError("checkpoint: data left after the state (written by another version?)");
     // a checkpoint is used only if it is a state this scene can be in
     require_state(engine_.dt == dt, "its time step differs from the scene's");
+    // the compaction: at most 400 windows of about 1 t_i, before the warm-up and the measurement
+    require_state(compaction_steps_ >= 0 && compaction_steps_ <= steps_done_ - warm_done_ - meas_done_ &&
+                      std::isfinite(compaction_time_) && compaction_time_ >= 0 && compaction_time_ <= 401 &&
+                      (compaction_steps_ > 0 || compaction_time_ == 0),
+                  "its compaction counters are out of range");
     engine_.check_state();
     geometry_.check_state(engine_, scene_);
     const std::size_t n = geometry_.measured(engine_);
