@@ -68,8 +68,12 @@ TEST_CASE("a packing at rest under gravity carries its weight in sigma_yy", "[de
 }
 
 TEST_CASE("plane shear with gravity has a uniform shear stress", "[dem][walls]") {
+  // 400 t_i: over 100 t_i the wall's mean stress ratio exceeded |tau| by 1.8% +- 1.1% (release
+  // build) and 2.0% +- 2.0% (sanitizer build), standard deviations over seeds 1-10; seed 7 in the
+  // sanitizer build reached 6.2%, beyond the 5% below (the 2% bias itself is not explained yet).
+  // Over 400 t_i seed 7 gives 2.2% (release) and 1.1% (sanitizer).
   const double H = 14;
-  const auto sim = dem::make_simulation(walled(Geometry::plane_shear_gravity, H, 0.019, 0.316, 100), 1);
+  const auto sim = dem::make_simulation(walled(Geometry::plane_shear_gravity, H, 0.019, 0.316, 400), 1);
   const RunData d = sim->run();
   const Line l = fit_line(d.profiles, "sigma_xy", 2.0, H);
   const double tau = mean_in(d.profiles, "sigma_xy", 2.0, H);
