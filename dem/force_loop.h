@@ -46,8 +46,8 @@ struct ForceBuffer {
 /// for the dashpot so that it acts on v(t + dt) as velocity Verlet requires; the tangential spring
 /// grows with the half-step velocity, which is the exact displacement rate over the step.
 template <class Boundary, bool kRecord, class Law>
-void accumulate_contact_forces(const Grains& g, NeighborList& list, const Boundary& box,
-                               const Law& law, double dt, std::size_t row_begin,
+void accumulate_contact_forces(const Grains& g, NeighborList& list, const Boundary& box_in,
+                               const Law& law_in, double dt, std::size_t row_begin,
                                std::size_t row_end, ForceBuffer& out,
                                const double* __restrict vx_end, const double* __restrict vy_end) {
   const double* __restrict x = g.x.data();
@@ -65,6 +65,10 @@ void accumulate_contact_forces(const Grains& g, NeighborList& list, const Bounda
   double* __restrict history = list.tangential_displacement.data();
   std::uint8_t* __restrict touching = list.touching.data();
 
+  // local copies: no store in the loop can change them, so their fields stay in registers (and
+  // the box's 1 / L is computed once)
+  const Boundary box = box_in;
+  const Law law = law_in;
   double sxx = 0, sxy = 0, syy = 0, max_overlap = 0;
   std::size_t contacts = 0;
   for (std::size_t i = row_begin; i < row_end; ++i) {

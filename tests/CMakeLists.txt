@@ -77,6 +77,11 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release" AND NLGRAN_NATIVE AND NOT NLGRAN_SANITIZE
   add_test(NAME golden_runs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden_runs.sh $<TARGET_FILE:nlgran>
            ${PROJECT_SOURCE_DIR}/scenes/quick ${CMAKE_CURRENT_SOURCE_DIR}/golden)
   set_tests_properties(golden_runs PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+  # and on two threads (PS and PSG): the threads' split of the passes, their waits and the
+  # reduction's order; PROCESSORS 2 as threads_independent below
+  add_test(NAME golden_runs_two_threads COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden_runs.sh $<TARGET_FILE:nlgran>
+           ${PROJECT_SOURCE_DIR}/scenes/quick ${CMAKE_CURRENT_SOURCE_DIR}/golden/two-threads --threads 2)
+  set_tests_properties(golden_runs_two_threads PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 PROCESSORS 2)
 endif()
 
 # mu(I) of the Hertz-Mindlin law against the linear law's at the same rigidity (PS, two I).

@@ -4,10 +4,23 @@
 # driver or the measurements that changes any result shows here. The references are made by this
 # build configuration (Release, -march=native) on a CPU with FMA; elsewhere the compiler may
 # contract other products, so the test is skipped (exit 77) without FMA.
+# --threads N runs them on N threads (tests/golden/two-threads: a two-thread run is reproducible
+# too, its force sums reduced in a fixed order, but not bit for bit the one-thread run).
 # Regenerate after an intended change of results (and say why in the commit):
 #   tests/golden_runs.sh build/nlgran scenes/quick tests/golden --update
+#   tests/golden_runs.sh build/nlgran scenes/quick tests/golden/two-threads --threads 2 --update
 set -euo pipefail
-nlgran=$1 scenes=$2 golden=$3 mode=${4:-}
+nlgran=$1 scenes=$2 golden=$3
+shift 3
+mode= threads=1
+while (($#)); do
+  case $1 in
+    --update) mode=--update ;;
+    --threads) threads=$2; shift ;;
+    *) echo "golden_runs.sh: unknown option $1" >&2; exit 2 ;;
+  esac
+  shift
+done
 here=$(cd "$(dirname "$0")" && pwd)
 if ! grep -qw fma /proc/cpuinfo; then
   echo "skipped: the references were made on a CPU with FMA"
@@ -18,7 +31,7 @@ trap 'rm -rf "$work"' EXIT
 status=0
 for ref in "$golden"/*.h5; do
   name=$(basename "$ref" .h5)
-  "$nlgran" run "$scenes/$name.toml" -o "$work/$name.h5" --threads 1 --quiet 2>"$work/$name.err" || {
+  "$nlgran" run "$scenes/$name.toml" -o "$work/$name.h5" --threads "$threads" --quiet 2>"$work/$name.err" || {
     echo "$name: the run failed: $(cat "$work/$name.err")"; status=1; continue; }
   if [[ $mode == --update ]]; then
     cp "$work/$name.h5" "$ref"
