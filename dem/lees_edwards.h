@@ -29,7 +29,7 @@ struct LeesEdwardsBox {
       dx += offset;
       dvx += shear_velocity;
     }
-    dx -= length * std::nearbyint(dx * (1.0 / length));
+    nearest_periodic_image(dx, length);
   }
 
   /// Put a grain back into [0, L) x [0, H); returns the change of its y image count.

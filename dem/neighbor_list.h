@@ -12,6 +12,12 @@
 
 namespace nlgran::dem {
 
+/// dx moved by a multiple of the period `length` to its nearest image. Multiplies by 1 / length: in
+/// a loop over pairs with `length` held in a local, the reciprocal is computed once (the 3.6k PS
+/// bench was 5% slower dividing per pair with the box read through a reference); the image is the
+/// same as dividing for every pair closer than length / 2 less a rounding.
+inline void nearest_periodic_image(double& dx, double length) { dx -= length * std::nearbyint(dx * (1.0 / length)); }
+
 /// What the neighbour search needs to know about the box: periodic in x always; in y either
 /// periodic with the x shift of the image above (Lees-Edwards), or open (walls, free space).
 struct BoxImages {
@@ -26,7 +32,7 @@ struct BoxImages {
       if (dy > 0.5 * height) dy -= height, dx -= x_shift_above;
       else if (dy < -0.5 * height) dy += height, dx += x_shift_above;
     }
-    dx -= length * std::nearbyint(dx / length);
+    nearest_periodic_image(dx, length);
   }
 };
 

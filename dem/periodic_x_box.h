@@ -15,7 +15,7 @@ struct PeriodicXBox {
   double height = 0;
   double shear_velocity = 0;
 
-  inline void minimum_image(double& dx, double&, double&) const { dx -= length * std::nearbyint(dx * (1.0 / length)); }
+  inline void minimum_image(double& dx, double&, double&) const { nearest_periodic_image(dx, length); }
 
   /// Put a grain back into [0, L) in x; y is open: returns 0 (no periodic crossing in y).
   inline int wrap(double& x, double&, double&) const {

@@ -16,7 +16,7 @@ mode= threads=1
 while (($#)); do
   case $1 in
     --update) mode=--update ;;
-    --threads) threads=$2; shift ;;
+    --threads) (($# > 1)) || { echo "golden_runs.sh: --threads needs a count" >&2; exit 2; }; threads=$2; shift ;;
     *) echo "golden_runs.sh: unknown option $1" >&2; exit 2 ;;
   esac
   shift
