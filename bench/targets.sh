@@ -36,7 +36,9 @@ done < <(grep "ratio" "$work/ratio.txt")
 
 echo "== 2./3. cost per grain-step at 1.04e6 grains against 3.6k, engine memory (one thread)"
 small=$("$bench" --height 60 --threads 1 --steps 5000 --repeats 5 | tail -1)
-big=$("$bench" --height 60 --tiles 17 --threads 1 --steps 300 --repeats 3 --warmup-steps 300 | tail -1)
+# warm-up past the second list build (~900 steps), which sorts the grains by cell: before it the
+# 289 tiles are copies of one cell, in memory order, and their pairs repeat one pattern
+big=$("$bench" --height 60 --tiles 17 --threads 1 --steps 300 --repeats 3 --warmup-steps 1200 | tail -1)
 echo "   $small"
 echo "   $big"
 rate() { echo "$1" | sed -E 's/.*median ([0-9.e+]+) particle-steps.*/\1/'; }

@@ -6,6 +6,8 @@
 // xi is a scalar along t, which the contact rotates with n, and is symmetric under exchange of i
 // and j. Units: stiffness in P_w, forces in P_w d, lengths in d.
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 namespace nlgran::dem {
 
@@ -14,19 +16,33 @@ struct ContactForce {
   double tangential;  ///< along t
 };
 
+/// a if `c`, else b, by a bit mask: no branch. For tests whose outcome follows no pattern a
+/// branch predictor can learn (whether a listed pair touches, whether a contact slides):
+/// compilers turn `c ? a : b` into a branch when one side is costly or the result is stored.
+inline double select_by_mask(bool c, double a, double b) {
+  const std::uint64_t mask = std::uint64_t(0) - std::uint64_t(c);
+  std::uint64_t ua, ub;
+  std::memcpy(&ua, &a, sizeof ua);
+  std::memcpy(&ub, &b, sizeof ub);
+  const std::uint64_t r = (ua & mask) | (ub & ~mask);
+  double out;
+  std::memcpy(&out, &r, sizeof out);
+  return out;
+}
+
 /// The tangential spring with the Coulomb cap that both laws use: the history grows by v_t dt,
 /// f_t = -k xi, |f_t| <= cap; while sliding the history is rescaled to the cap (xi = -f_t / k).
-/// Returns f_t and updates the history.
+/// Returns f_t and updates the history. Sliding or not is chosen without a branch (a few percent
+/// of the contacts slide, in no order a predictor learns: the branch cost ~10% of the force pass).
 inline double capped_tangential_spring(double stiffness, double tangential_velocity, double dt, double cap,
                                        double& tangential_displacement) {
-  double xi = tangential_displacement + tangential_velocity * dt;
-  double ft = -stiffness * xi;
-  if (std::fabs(ft) > cap) {
-    ft = std::copysign(cap, ft);
-    xi = stiffness > 0 ? -ft / stiffness : 0.0;
-  }
-  tangential_displacement = xi;
-  return ft;
+  const double xi = tangential_displacement + tangential_velocity * dt;
+  const double ft = -stiffness * xi;
+  const bool slides = std::fabs(ft) > cap;
+  const double ft_slide = std::copysign(cap, ft);
+  const double xi_slide = stiffness > 0 ? -ft_slide / stiffness : 0.0;
+  tangential_displacement = select_by_mask(slides, xi_slide, xi);
+  return select_by_mask(slides, ft_slide, ft);
 }
 
 }  // namespace nlgran::dem

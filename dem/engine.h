@@ -32,7 +32,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <chrono>
 #include <limits>
+#include <optional>
 #include <variant>
 #include <vector>
 
@@ -61,6 +63,9 @@ class Engine {
   double dt = 1e-3;
   double skin = 0.25;
   int sort_every_rebuilds = 25;  ///< reorder grains by cell every this many rebuilds (0 = never)
+  /// The force pass's loop (force_loop.h): empty = each thread times both after every list build
+  /// and keeps the faster; set = that loop always (tests, benchmarks). No result depends on it.
+  std::optional<ForceKernel> force_kernel;
   std::size_t mobile_count = SIZE_MAX;  ///< grains from here on are immobile (walls); see above
 
   // results of the last force pass
@@ -180,6 +185,7 @@ class Engine {
     list.build(grains.x, grains.y, grains.radius, box.images(), skin, order, threads_);
     row_bounds_ = list.balanced_rows(threads_);
     find_reach();
+    for (ForceBuffer& b : buffers_) b.kernel.restart();  // a new list: time both loops again
     std::fill(displacement_x_.begin(), displacement_x_.end(), 0.0);
     std::fill(displacement_y_.begin(), displacement_y_.end(), 0.0);
     time_since_build_ = 0;
@@ -271,6 +277,7 @@ class Engine {
   void prepare_buffers() {
     const std::size_t n = grains.size();
     if (reach_.size() != std::size_t(threads_)) find_reach();
+    if (list.row_of.size() != list.pairs()) list.index_rows();  // after a checkpoint's load
     if (vx_end_.size() == n && buffers_.size() == std::size_t(threads_)) return;
     buffers_.resize(std::size_t(threads_));
     extra_.assign(std::size_t(threads_ - 1) * 3, std::vector<double>(n, 0.0));
@@ -319,13 +326,18 @@ class Engine {
       std::fill(buf.torque + r.lo, buf.torque + r.hi, 0.0);
     }
     buf.reset_sums();
+    const bool timed = !force_kernel && buf.kernel.timing();
+    const ForceKernel kernel = force_kernel ? *force_kernel : buf.kernel.next();
+    const auto start = timed ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
     std::visit(
         [&](const auto& law_) {
           accumulate_contact_forces<Boundary, kRecord>(grains, list, box, law_, dt, row_bounds_[std::size_t(t)],
                                                        row_bounds_[std::size_t(t) + 1], buf, vx_end_.data(),
-                                                       vy_end_.data());
+                                                       vy_end_.data(), kernel);
         },
         law);
+    if (timed)
+      buf.kernel.record(kernel, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
 
   /// Sum the buffers that reach this thread's grains into the grains' arrays, in thread order

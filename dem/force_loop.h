@@ -5,10 +5,25 @@
 // skips pairs apart (and clears their history), then evaluates the law's force (contact_law.h)
 // and adds F to i, -F to j, torques -a F_t to both, and the contact stress sums
 // sum F_a l_b with l = x_i - x_j (compression positive: divide by the area).
+//
+// Two loops that give bit for bit the same forces (the same operations on every pair, the sums
+// added in the same order: rows in order, pairs in list order, a row's own sum added to its grain
+// after the rows before it have added theirs):
+// - by row: one pass; a branch skips the pairs apart. About half the listed pairs touch, in a
+//   pattern that changes little from step to step: a branch predictor learns it when the system
+//   is small (a few thousand grains on the machine of docs/performance.md) and then this loop is
+//   the faster one;
+// - by block: two passes over each block of 64 rows, with no branch that depends on a pair:
+//   the first tests every listed pair and writes the touching ones to a scratch list (always
+//   written, the count grows by the test's 0 or 1), the second computes their forces. Faster
+//   once the pattern is too long to be learned (57.8k grains: +65%).
+// KernelChoice times both after every list build and keeps the faster.
 // kRecord = true also stores every contact (for the strip profiles); it is a compile-time switch
 // so that ordinary steps pay nothing for it.
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "dem/contact_force.h"
@@ -17,10 +32,35 @@
 
 namespace nlgran::dem {
 
+/// Rows per block of the force pass (its scratch and row sums are sized by it).
+constexpr std::size_t kForceBlockRows = 64;
+
 /// One contact: grains, force on i and branch vector l = x_i - x_j (minimum image).
 struct ContactRecord {
   std::uint32_t i, j;
   double fx, fy, lx, ly;
+};
+
+/// The force pass's two loops (see the top of this file).
+enum class ForceKernel : int { by_row = 0, by_block = 1 };
+
+/// Chooses the faster loop for one thread: after restart() (each list build) the next
+/// 2 kTrials passes alternate the two loops and are timed, then the one with the shorter best
+/// pass runs until the next build (the best, not the mean: the by-row loop's first pass on a new
+/// list runs before the branch predictor has learned it). The choice changes no result.
+struct KernelChoice {
+  static constexpr int kTrials = 3;
+  int trial = 0;
+  double seconds[2] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};  ///< best passes
+  ForceKernel chosen = ForceKernel::by_block;
+
+  void restart() { trial = 0, seconds[0] = seconds[1] = std::numeric_limits<double>::infinity(); }
+  bool timing() const { return trial < 2 * kTrials; }
+  ForceKernel next() const { return timing() ? ForceKernel(trial % 2) : chosen; }
+  void record(ForceKernel k, double s) {
+    seconds[int(k)] = std::min(seconds[int(k)], s);
+    if (++trial == 2 * kTrials) chosen = seconds[0] <= seconds[1] ? ForceKernel::by_row : ForceKernel::by_block;
+  }
 };
 
 /// Per-thread force accumulators: force and torque arrays (size N, zeroed by the caller) and
@@ -33,6 +73,9 @@ struct ForceBuffer {
   std::size_t contacts = 0;
   double max_overlap = 0;
   std::vector<ContactRecord> records;
+  std::vector<std::uint32_t> touching_pair;  ///< scratch of the force pass: touching pairs of a block
+  std::vector<double> touching_separation;   ///< and their separations
+  KernelChoice kernel;                       ///< which loop this thread runs
 
   void reset_sums() {
     stress_xx = stress_xy = stress_yy = 0;
@@ -49,7 +92,8 @@ template <class Boundary, bool kRecord, class Law>
 void accumulate_contact_forces(const Grains& g, NeighborList& list, const Boundary& box_in,
                                const Law& law_in, double dt, std::size_t row_begin,
                                std::size_t row_end, ForceBuffer& out,
-                               const double* __restrict vx_end, const double* __restrict vy_end) {
+                               const double* __restrict vx_end, const double* __restrict vy_end,
+                               ForceKernel kernel) {
   const double* __restrict x = g.x.data();
   const double* __restrict y = g.y.data();
   const double* __restrict vx = g.vx.data();
@@ -62,6 +106,7 @@ void accumulate_contact_forces(const Grains& g, NeighborList& list, const Bounda
   double* __restrict torque = out.torque;
   const std::uint32_t* __restrict row_start = list.row_start.data();
   const std::uint32_t* __restrict partner = list.partner.data();
+  const std::uint32_t* __restrict row_of = list.row_of.data();
   double* __restrict history = list.tangential_displacement.data();
   std::uint8_t* __restrict touching = list.touching.data();
 
@@ -71,51 +116,118 @@ void accumulate_contact_forces(const Grains& g, NeighborList& list, const Bounda
   const Law law = law_in;
   double sxx = 0, sxy = 0, syy = 0, max_overlap = 0;
   std::size_t contacts = 0;
-  for (std::size_t i = row_begin; i < row_end; ++i) {
-    const double xi = x[i], yi = y[i], vxi = vx[i], vyi = vy[i], ai = radius[i], inv_mi = inv_mass[i];
-    const double vxi_end = vx_end[i], vyi_end = vy_end[i];
-    const double spin_i = ai * omega[i];
-    double fxi = 0, fyi = 0, ti = 0;
-    for (std::uint32_t k = row_start[i]; k < row_start[i + 1]; ++k) {
-      const std::uint32_t j = partner[k];
-      double dx = xi - x[j], dy = yi - y[j], dvx = 0;
-      box.minimum_image(dx, dy, dvx);  // dvx: the image velocity shift
-      const double r2 = dx * dx + dy * dy;
-      const double reach = ai + radius[j];
-      if (r2 >= reach * reach) {
-        history[k] = 0.0;
-        touching[k] = 0;
-        continue;
+
+  // The force of touching pair k = (i, j), separation (dx, dy) with image shift dvx of vx and
+  // |l|^2 = r2; spin_i = a_i omega_i. Adds -F to j and the pair's stress; returns F and F_t.
+  struct Force {
+    double x, y, tangential;
+  };
+  auto touching_pair = [&](std::uint32_t k, std::uint32_t i, std::uint32_t j, double dx, double dy, double dvx,
+                           double r2, double spin_i) -> Force {
+    const double ai = radius[i], reach = ai + radius[j];
+    const double r = std::sqrt(r2);
+    const double inv_r = 1.0 / r;
+    const double nx = dx * inv_r, ny = dy * inv_r;
+    const double overlap = reach - r;
+    const double dvx_half = vx[i] - vx[j] + dvx, dvy_half = vy[i] - vy[j];
+    const double vn = (vx_end[i] - vx_end[j] + dvx) * nx + (vy_end[i] - vy_end[j]) * ny;
+    const double vt = -dvx_half * ny + dvy_half * nx - (spin_i + radius[j] * omega[j]);
+    const double weight = touching[k] ? 1.0 : law.first_step_weight(overlap, vn, dt);
+    touching[k] = 1;
+    const ContactForce f = law.force(overlap, vn, vt, 1.0 / (inv_mass[i] + inv_mass[j]), ai * radius[j] / reach, dt,
+                                     history[k], weight);
+    const double Fx = f.normal * nx - f.tangential * ny;
+    const double Fy = f.normal * ny + f.tangential * nx;
+    fx[j] -= Fx;
+    fy[j] -= Fy;
+    torque[j] -= radius[j] * f.tangential;
+    sxx += Fx * dx;
+    sxy += Fx * dy;
+    syy += Fy * dy;
+    ++contacts;
+    max_overlap = overlap > max_overlap ? overlap : max_overlap;
+    if constexpr (kRecord) out.records.push_back({i, j, Fx, Fy, dx, dy});
+    return {Fx, Fy, f.tangential};
+  };
+
+  if (kernel == ForceKernel::by_row) {
+    for (std::size_t i = row_begin; i < row_end; ++i) {
+      const double xi = x[i], yi = y[i], ai = radius[i];
+      const double spin_i = ai * omega[i];
+      double fxi = 0, fyi = 0, ti = 0;
+      for (std::uint32_t k = row_start[i]; k < row_start[i + 1]; ++k) {
+        const std::uint32_t j = partner[k];
+        double dx = xi - x[j], dy = yi - y[j], dvx = 0;
+        box.minimum_image(dx, dy, dvx);  // dvx: the image velocity shift
+        const double r2 = dx * dx + dy * dy;
+        const double reach = ai + radius[j];
+        if (r2 >= reach * reach) {
+          history[k] = 0.0;
+          touching[k] = 0;
+          continue;
+        }
+        const Force f = touching_pair(k, std::uint32_t(i), j, dx, dy, dvx, r2, spin_i);
+        fxi += f.x;
+        fyi += f.y;
+        ti -= ai * f.tangential;
       }
-      const double r = std::sqrt(r2);
-      const double inv_r = 1.0 / r;
-      const double nx = dx * inv_r, ny = dy * inv_r;
-      const double overlap = reach - r;
-      const double dvx_half = vxi - vx[j] + dvx, dvy_half = vyi - vy[j];
-      const double vn = (vxi_end - vx_end[j] + dvx) * nx + (vyi_end - vy_end[j]) * ny;
-      const double vt = -dvx_half * ny + dvy_half * nx - (spin_i + radius[j] * omega[j]);
-      const double weight = touching[k] ? 1.0 : law.first_step_weight(overlap, vn, dt);
-      touching[k] = 1;
-      const ContactForce f = law.force(overlap, vn, vt, 1.0 / (inv_mi + inv_mass[j]), ai * radius[j] / reach, dt,
-                                       history[k], weight);
-      const double Fx = f.normal * nx - f.tangential * ny;
-      const double Fy = f.normal * ny + f.tangential * nx;
-      fxi += Fx;
-      fyi += Fy;
-      ti -= ai * f.tangential;
-      fx[j] -= Fx;
-      fy[j] -= Fy;
-      torque[j] -= radius[j] * f.tangential;
-      sxx += Fx * dx;
-      sxy += Fx * dy;
-      syy += Fy * dy;
-      ++contacts;
-      max_overlap = overlap > max_overlap ? overlap : max_overlap;
-      if constexpr (kRecord) out.records.push_back({std::uint32_t(i), j, Fx, Fy, dx, dy});
+      fx[i] += fxi;
+      fy[i] += fyi;
+      torque[i] += ti;
     }
-    fx[i] += fxi;
-    fy[i] += fyi;
-    torque[i] += ti;
+  } else {
+    for (std::size_t b = row_begin; b < row_end; b += kForceBlockRows) {
+      const std::size_t e = std::min(b + kForceBlockRows, row_end);
+      const std::size_t k0 = row_start[b], k1 = row_start[e];
+      if (out.touching_pair.size() < k1 - k0) {
+        out.touching_pair.resize(k1 - k0);
+        out.touching_separation.resize(4 * (k1 - k0));
+      }
+      std::uint32_t* __restrict pair = out.touching_pair.data();
+      double* __restrict sep = out.touching_separation.data();  // dx, dy, image shift of vx, r^2
+
+      // pass 1: which listed pairs touch; a pair apart loses its history (by a mask: a
+      // conditional assignment compiles to a branch over the store)
+      std::size_t m = 0;
+      for (std::size_t k = k0; k < k1; ++k) {
+        const std::uint32_t i = row_of[k], j = partner[k];
+        double dx = x[i] - x[j], dy = y[i] - y[j], dvx = 0;
+        box.minimum_image(dx, dy, dvx);
+        const double r2 = dx * dx + dy * dy;
+        const double reach = radius[i] + radius[j];
+        const bool touches = r2 < reach * reach;
+        pair[m] = std::uint32_t(k);
+        sep[4 * m] = dx, sep[4 * m + 1] = dy, sep[4 * m + 2] = dvx, sep[4 * m + 3] = r2;
+        m += touches;
+        history[k] = select_by_mask(touches, history[k], 0.0);
+        touching[k] = std::uint8_t(touching[k] & (0u - unsigned(touches)));
+      }
+
+      // pass 2: the touching pairs; each row's own sum is kept in row_sum and added to its grain
+      // after the block (only earlier rows add to a grain before its own row does)
+      double row_sum[3 * kForceBlockRows], spin[kForceBlockRows];
+      std::fill(row_sum, row_sum + 3 * (e - b), 0.0);
+      for (std::size_t i = b; i < e; ++i) spin[i - b] = radius[i] * omega[i];  // rounded, as by row
+      std::uint32_t last_row = std::uint32_t(-1);
+      double fxi = 0, fyi = 0, ti = 0;
+      for (std::size_t c = 0; c < m; ++c) {
+        const std::uint32_t k = pair[c], i = row_of[k];
+        const Force f = touching_pair(k, i, partner[k], sep[4 * c], sep[4 * c + 1], sep[4 * c + 2], sep[4 * c + 3],
+                                      spin[i - b]);
+        const bool same_row = i == last_row;  // a row's first contact starts its sums from 0
+        fxi = select_by_mask(same_row, fxi, 0.0) + f.x;
+        fyi = select_by_mask(same_row, fyi, 0.0) + f.y;
+        ti = select_by_mask(same_row, ti, 0.0) - radius[i] * f.tangential;
+        last_row = i;
+        double* sum = row_sum + 3 * (i - b);
+        sum[0] = fxi, sum[1] = fyi, sum[2] = ti;
+      }
+      for (std::size_t i = b; i < e; ++i) {
+        fx[i] += row_sum[3 * (i - b)];
+        fy[i] += row_sum[3 * (i - b) + 1];
+        torque[i] += row_sum[3 * (i - b) + 2];
+      }
+    }
   }
   out.stress_xx += sxx;
   out.stress_xy += sxy;

@@ -101,6 +101,7 @@ void NeighborList::build(const std::vector<double>& x, const std::vector<double>
   }
   for (std::size_t i = 0; i < n; ++i) row_start[i + 1] += row_start[i];
   partner.resize(row_start[n]);
+  index_rows();
   {
     std::size_t at = 0;
     for (const auto& part : part_partner_) {
@@ -135,6 +136,12 @@ void NeighborList::build(const std::vector<double>& x, const std::vector<double>
       for (std::size_t i = 0; i < n; ++i) carry(i);
     }
   }
+}
+
+void NeighborList::index_rows() {
+  row_of.resize(partner.size());
+  for (std::size_t i = 0; i + 1 < row_start.size(); ++i)
+    std::fill(row_of.begin() + row_start[i], row_of.begin() + row_start[i + 1], std::uint32_t(i));
 }
 
 std::vector<std::size_t> NeighborList::balanced_rows(int parts) const {

@@ -40,12 +40,17 @@ class NeighborList {
  public:
   std::vector<std::uint32_t> row_start;  ///< size N+1; partners of i are [row_start[i], row_start[i+1])
   std::vector<std::uint32_t> partner;
+  std::vector<std::uint32_t> row_of;  ///< the row (grain i) of every listed pair: derived, index_rows()
   std::vector<double> tangential_displacement;  ///< contact history xi per listed pair
   std::vector<std::uint8_t> touching;           ///< 1 if the pair was in contact at the last force pass
 
   std::size_t immobile_begin = SIZE_MAX;  ///< pairs of two grains from here on are not listed (walls)
 
   std::size_t pairs() const { return partner.size(); }
+
+  /// Derive row_of from row_start (build() does; after loading a checkpoint, once the list is
+  /// checked).
+  void index_rows();
 
   /// Build from positions and radii. `old_index_of` maps a grain's new index to its index in the
   /// previous list (empty: unchanged order), so history follows grains that were reordered.
@@ -67,6 +72,7 @@ class NeighborList {
     a.io(tangential_displacement);
     a.io(touching);
     a.io(cell_order_);
+    row_of.clear();  // derived: index_rows() after the load is checked
   }
 
   /// After loading a checkpoint: rows, partners and histories consistent with n grains.

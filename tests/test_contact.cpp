@@ -210,3 +210,45 @@ TEST_CASE("linear momentum is conserved by dissipative frictional contacts", "[c
   CHECK(eng.kinetic_energy() < 0.5 * e0);  // and the contacts did dissipate
   }
 }
+
+TEST_CASE("the force pass's two loops give bit for bit the same run, and so does the timed choice",
+          "[contact][force-loop]") {
+  // A dense frictional gas in a sheared Lees-Edwards box: contacts open, close, slide and cross
+  // the boundary. By row (a branch per pair) and by block (no branch) must agree in every bit.
+  using nlgran::dem::ForceKernel;
+  for (const char* law : kLaws)
+    for (int threads : {1, 2}) {
+      INFO(law << ", " << threads << " threads");
+      GrainParams m;
+      m.contact = law;
+      const auto gas = nlgran::test::random_gas(7, 24, 0.8, 0.3, true);
+      auto by_row = make_engine(gas, m, 0.02, 24, threads);
+      auto by_block = make_engine(gas, m, 0.02, 24, threads);
+      auto timed = make_engine(gas, m, 0.02, 24, threads);
+      by_row.force_kernel = ForceKernel::by_row;
+      by_block.force_kernel = ForceKernel::by_block;
+      for (auto* e : {&by_row, &by_block, &timed}) e->box = nlgran::dem::LeesEdwardsBox{24, 24, 0, 0.5};
+      std::size_t fewest = SIZE_MAX, most = 0, with_history = 0;
+      for (int s = 0; s < 3000; ++s) {
+        for (auto* e : {&by_row, &by_block, &timed}) e->step();
+        fewest = std::min(fewest, by_row.contacts), most = std::max(most, by_row.contacts);
+        for (double xi : by_row.list.tangential_displacement) with_history += std::fabs(xi) > 0;
+      }
+      REQUIRE(by_row.rebuilds > 3);
+      REQUIRE(fewest < most);  // contacts did open and close
+      REQUIRE(with_history > 0);
+      for (auto* e : {&by_block, &timed}) {
+        const auto& a = by_row.grains;
+        const auto& b = e->grains;
+        CHECK(a.x == b.x);
+        CHECK(a.y == b.y);
+        CHECK(a.vx == b.vx);
+        CHECK(a.vy == b.vy);
+        CHECK(a.omega == b.omega);
+        CHECK(a.fx == b.fx);
+        CHECK(a.torque == b.torque);
+        CHECK(by_row.list.tangential_displacement == e->list.tangential_displacement);
+        CHECK(by_row.contact_stress_xy == e->contact_stress_xy);
+      }
+    }
+}
