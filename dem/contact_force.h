@@ -32,17 +32,30 @@ inline double select_by_mask(bool c, double a, double b) {
 
 /// The tangential spring with the Coulomb cap that both laws use: the history grows by v_t dt,
 /// f_t = -k xi, |f_t| <= cap; while sliding the history is rescaled to the cap (xi = -f_t / k).
-/// Returns f_t and updates the history. Sliding or not is chosen without a branch (a few percent
-/// of the contacts slide, in no order a predictor learns: the branch cost ~10% of the force pass).
+/// Returns f_t and updates the history. kMasked: sliding or not chosen by a mask (the force pass's
+/// by-block loop: a few percent of the contacts slide, in no order a predictor learns in a large
+/// system, and the branch cost ~10% of that loop at 57.8k grains) or by a branch (its by-row loop,
+/// for small systems, whose predictor learns it). The same result either way.
+template <bool kMasked = true>
 inline double capped_tangential_spring(double stiffness, double tangential_velocity, double dt, double cap,
                                        double& tangential_displacement) {
   const double xi = tangential_displacement + tangential_velocity * dt;
   const double ft = -stiffness * xi;
-  const bool slides = std::fabs(ft) > cap;
-  const double ft_slide = std::copysign(cap, ft);
-  const double xi_slide = stiffness > 0 ? -ft_slide / stiffness : 0.0;
-  tangential_displacement = select_by_mask(slides, xi_slide, xi);
-  return select_by_mask(slides, ft_slide, ft);
+  if constexpr (kMasked) {
+    const bool slides = std::fabs(ft) > cap;
+    const double ft_slide = std::copysign(cap, ft);
+    const double xi_slide = stiffness > 0 ? -ft_slide / stiffness : 0.0;
+    tangential_displacement = select_by_mask(slides, xi_slide, xi);
+    return select_by_mask(slides, ft_slide, ft);
+  } else {
+    if (std::fabs(ft) > cap) {
+      const double ft_slide = std::copysign(cap, ft);
+      tangential_displacement = stiffness > 0 ? -ft_slide / stiffness : 0.0;
+      return ft_slide;
+    }
+    tangential_displacement = xi;
+    return ft;
+  }
 }
 
 }  // namespace nlgran::dem

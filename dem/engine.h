@@ -336,8 +336,8 @@ class Engine {
                                                        vy_end_.data(), kernel);
         },
         law);
-    if (timed)
-      buf.kernel.record(kernel, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    if (!force_kernel)
+      buf.kernel.done(kernel, timed ? std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() : 0.0);
   }
 
   /// Sum the buffers that reach this thread's grains into the grains' arrays, in thread order

@@ -24,6 +24,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 #include "dem/contact_force.h"
@@ -44,22 +45,31 @@ struct ContactRecord {
 /// The force pass's two loops (see the top of this file).
 enum class ForceKernel : int { by_row = 0, by_block = 1 };
 
-/// Chooses the faster loop for one thread: after restart() (each list build) the next
-/// 2 kTrials passes alternate the two loops and are timed, then the one with the shorter best
-/// pass runs until the next build (the best, not the mean: the by-row loop's first pass on a new
-/// list runs before the branch predictor has learned it). The choice changes no result.
+/// Chooses the faster loop for one thread. After restart() (each list build) the first kWarmup
+/// passes run by row untimed (the branch predictor learns the new list's pattern, when it can),
+/// the next 2 kTrials alternate the two loops and are timed, and the loop with the shorter best
+/// pass runs until the next build. (Timing by row on a list the predictor has not yet learned
+/// chose by block at 3.6k grains, 15% slower there.) The choice changes no result.
 struct KernelChoice {
-  static constexpr int kTrials = 3;
-  int trial = 0;
-  double seconds[2] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};  ///< best passes
+  static constexpr int kWarmup = 4, kTrials = 3;
+  int pass = 0;
+  double seconds[2] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
   ForceKernel chosen = ForceKernel::by_block;
 
-  void restart() { trial = 0, seconds[0] = seconds[1] = std::numeric_limits<double>::infinity(); }
-  bool timing() const { return trial < 2 * kTrials; }
-  ForceKernel next() const { return timing() ? ForceKernel(trial % 2) : chosen; }
-  void record(ForceKernel k, double s) {
-    seconds[int(k)] = std::min(seconds[int(k)], s);
-    if (++trial == 2 * kTrials) chosen = seconds[0] <= seconds[1] ? ForceKernel::by_row : ForceKernel::by_block;
+  void restart() { pass = 0, seconds[0] = seconds[1] = std::numeric_limits<double>::infinity(); }
+  bool timing() const { return pass >= kWarmup && pass < kWarmup + 2 * kTrials; }
+  ForceKernel next() const {
+    if (pass < kWarmup) return ForceKernel::by_row;
+    return timing() ? ForceKernel((pass - kWarmup) % 2) : chosen;
+  }
+  /// After each pass that next() chose; `s`: its time, if timing() was true.
+  void done(ForceKernel k, double s) {
+    if (timing()) {
+      seconds[int(k)] = std::min(seconds[int(k)], s);
+      if (pass + 1 == kWarmup + 2 * kTrials)
+        chosen = seconds[0] <= seconds[1] ? ForceKernel::by_row : ForceKernel::by_block;
+    }
+    if (pass < kWarmup + 2 * kTrials) ++pass;
   }
 };
 
@@ -122,7 +132,8 @@ void accumulate_contact_forces(const Grains& g, NeighborList& list, const Bounda
   struct Force {
     double x, y, tangential;
   };
-  auto touching_pair = [&](std::uint32_t k, std::uint32_t i, std::uint32_t j, double dx, double dy, double dvx,
+  // masked: std::true_type in the by-block loop (the Coulomb cap without a branch)
+  auto touching_pair = [&](auto masked, std::uint32_t k, std::uint32_t i, std::uint32_t j, double dx, double dy, double dvx,
                            double r2, double spin_i) -> Force {
     const double ai = radius[i], reach = ai + radius[j];
     const double r = std::sqrt(r2);
@@ -134,7 +145,7 @@ void accumulate_contact_forces(const Grains& g, NeighborList& list, const Bounda
     const double vt = -dvx_half * ny + dvy_half * nx - (spin_i + radius[j] * omega[j]);
     const double weight = touching[k] ? 1.0 : law.first_step_weight(overlap, vn, dt);
     touching[k] = 1;
-    const ContactForce f = law.force(overlap, vn, vt, 1.0 / (inv_mass[i] + inv_mass[j]), ai * radius[j] / reach, dt,
+    const ContactForce f = law.template force<decltype(masked)::value>(overlap, vn, vt, 1.0 / (inv_mass[i] + inv_mass[j]), ai * radius[j] / reach, dt,
                                      history[k], weight);
     const double Fx = f.normal * nx - f.tangential * ny;
     const double Fy = f.normal * ny + f.tangential * nx;
@@ -166,7 +177,7 @@ void accumulate_contact_forces(const Grains& g, NeighborList& list, const Bounda
           touching[k] = 0;
           continue;
         }
-        const Force f = touching_pair(k, std::uint32_t(i), j, dx, dy, dvx, r2, spin_i);
+        const Force f = touching_pair(std::false_type{}, k, std::uint32_t(i), j, dx, dy, dvx, r2, spin_i);
         fxi += f.x;
         fyi += f.y;
         ti -= ai * f.tangential;
@@ -212,7 +223,7 @@ void accumulate_contact_forces(const Grains& g, NeighborList& list, const Bounda
       double fxi = 0, fyi = 0, ti = 0;
       for (std::size_t c = 0; c < m; ++c) {
         const std::uint32_t k = pair[c], i = row_of[k];
-        const Force f = touching_pair(k, i, partner[k], sep[4 * c], sep[4 * c + 1], sep[4 * c + 2], sep[4 * c + 3],
+        const Force f = touching_pair(std::true_type{}, k, i, partner[k], sep[4 * c], sep[4 * c + 1], sep[4 * c + 2], sep[4 * c + 3],
                                       spin[i - b]);
         const bool same_row = i == last_row;  // a row's first contact starts its sums from 0
         fxi = select_by_mask(same_row, fxi, 0.0) + f.x;

@@ -67,13 +67,15 @@ struct HertzLaw {
     return w < 1e6 ? w : 1e6;
   }
 
+  /// kMaskedCap: see capped_tangential_spring.
+  template <bool kMaskedCap = true>
   ContactForce force(double overlap, double normal_velocity, double tangential_velocity, double effective_mass,
                      double effective_radius, double dt, double& tangential_displacement, double damping_weight) const {
     const double a = std::sqrt(effective_radius * overlap);
     const double k = normal_stiffness * a;
     double fn = k * overlap - damping_weight * alpha * std::sqrt(effective_mass * k) * normal_velocity;
     fn = fn > 0 ? fn : 0;
-    return {fn, capped_tangential_spring(tangential_stiffness * a, tangential_velocity, dt, friction * fn,
+    return {fn, capped_tangential_spring<kMaskedCap>(tangential_stiffness * a, tangential_velocity, dt, friction * fn,
                                          tangential_displacement)};
   }
 };

@@ -63,13 +63,15 @@ struct LinearLaw {
   }
 
   /// Force on grain i of a contact with overlap > 0; updates the tangential history.
+  /// kMaskedCap: see capped_tangential_spring.
+  template <bool kMaskedCap = true>
   ContactForce force(double overlap, double normal_velocity, double tangential_velocity, double effective_mass,
                      double /*effective_radius*/, double dt, double& tangential_displacement,
                      double damping_weight) const {
     const double eta = damping_weight * damping_prefactor * std::sqrt(effective_mass);
     double fn = normal_stiffness * overlap - eta * normal_velocity;
     fn = fn > 0 ? fn : 0;
-    return {fn, capped_tangential_spring(tangential_stiffness, tangential_velocity, dt, friction * fn,
+    return {fn, capped_tangential_spring<kMaskedCap>(tangential_stiffness, tangential_velocity, dt, friction * fn,
                                          tangential_displacement)};
   }
 };
