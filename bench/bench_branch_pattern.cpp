@@ -6,7 +6,7 @@
 // past that length every other flag is a misprediction. The force pass's test of every listed
 // pair (about 3 per grain) is such a branch: a 3.6k-grain system's pattern (~11k pairs) is short
 // enough to be learned on this machine, a 57.8k-grain system's (~170k) is not, which is why the
-// pass tests pairs without a branch (dem/force_loop.h).
+// force pass has a loop that tests pairs without a branch (dem/force_loop.h, by block).
 //   bench_branch_pattern [--max-flags 200000]
 #include <chrono>
 #include <cstdio>

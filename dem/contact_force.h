@@ -33,8 +33,8 @@ inline double select_by_mask(bool c, double a, double b) {
 /// The tangential spring with the Coulomb cap that both laws use: the history grows by v_t dt,
 /// f_t = -k xi, |f_t| <= cap; while sliding the history is rescaled to the cap (xi = -f_t / k).
 /// Returns f_t and updates the history. kMasked: sliding or not chosen by a mask (the force pass's
-/// by-block loop: a few percent of the contacts slide, in no order a predictor learns in a large
-/// system, and the branch cost ~10% of that loop at 57.8k grains) or by a branch (its by-row loop,
+/// by-block loop: sliding follows no order a predictor learns in a large system; masking it and
+/// the row sums made that loop 12% faster at 57.8k grains) or by a branch (its by-row loop,
 /// for small systems, whose predictor learns it). The same result either way.
 template <bool kMasked = true>
 inline double capped_tangential_spring(double stiffness, double tangential_velocity, double dt, double cap,

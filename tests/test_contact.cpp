@@ -213,8 +213,9 @@ TEST_CASE("linear momentum is conserved by dissipative frictional contacts", "[c
 
 TEST_CASE("the force pass's two loops give bit for bit the same run, and so does the timed choice",
           "[contact][force-loop]") {
-  // A dense frictional gas in a sheared Lees-Edwards box: contacts open, close, slide and cross
-  // the boundary. By row (a branch per pair) and by block (no branch) must agree in every bit.
+  // A dense frictional gas in a sheared Lees-Edwards box: contacts open and close and carry
+  // tangential history. By row (a branch per pair) and by block (no branch) must agree in every
+  // bit; the timed choice runs both during its trials.
   using nlgran::dem::ForceKernel;
   for (const char* law : kLaws)
     for (int threads : {1, 2}) {
@@ -246,6 +247,7 @@ TEST_CASE("the force pass's two loops give bit for bit the same run, and so does
         CHECK(a.vy == b.vy);
         CHECK(a.omega == b.omega);
         CHECK(a.fx == b.fx);
+        CHECK(a.fy == b.fy);
         CHECK(a.torque == b.torque);
         CHECK(by_row.list.tangential_displacement == e->list.tangential_displacement);
         CHECK(by_row.contact_stress_xy == e->contact_stress_xy);
