@@ -46,12 +46,16 @@ struct ContactRecord {
 enum class ForceKernel : int { by_row = 0, by_block = 1 };
 
 /// Chooses the faster loop for one thread. After restart() (each list build) the first kWarmup
-/// passes run by row untimed (the branch predictor learns the new list's pattern, when it can),
-/// the next 2 kTrials alternate the two loops and are timed, and the loop with the shorter best
-/// pass runs until the next build. (Timing by row on a list the predictor has not yet learned
-/// chose by block at 3.6k grains, 15% slower there.) The choice changes no result.
+/// passes run by row untimed (the branch predictor learns the new list's pattern, when it can:
+/// at 3.6k grains a pass by row took 135-165 us just after a build, 78-80 us from the 6th or 7th
+/// on), the next kTrials run by row and then kTrials by block, timed, and the loop with the
+/// shorter best pass runs until the next build. The by-row trials come right after the warm-up:
+/// passes by block in between cost the by-row ones what the predictor had learned (timed
+/// alternately, their best passes took 75-150 us, and by block was chosen after most builds at
+/// 3.6k, 6% slower there). The
+/// choice changes no result.
 struct KernelChoice {
-  static constexpr int kWarmup = 4, kTrials = 3;
+  static constexpr int kWarmup = 8, kTrials = 3;
   int pass = 0;
   double seconds[2] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
   ForceKernel chosen = ForceKernel::by_block;
@@ -59,8 +63,8 @@ struct KernelChoice {
   void restart() { pass = 0, seconds[0] = seconds[1] = std::numeric_limits<double>::infinity(); }
   bool timing() const { return pass >= kWarmup && pass < kWarmup + 2 * kTrials; }
   ForceKernel next() const {
-    if (pass < kWarmup) return ForceKernel::by_row;
-    return timing() ? ForceKernel((pass - kWarmup) % 2) : chosen;
+    if (pass < kWarmup + kTrials) return ForceKernel::by_row;
+    return pass < kWarmup + 2 * kTrials ? ForceKernel::by_block : chosen;
   }
   /// After each pass that next() chose; `s`: its time, if timing() was true.
   void done(ForceKernel k, double s) {
@@ -128,25 +132,29 @@ void accumulate_contact_forces(const Grains& g, NeighborList& list, const Bounda
   std::size_t contacts = 0;
 
   // The force of touching pair k = (i, j), separation (dx, dy) with image shift dvx of vx and
-  // |l|^2 = r2; spin_i = a_i omega_i. Adds -F to j and the pair's stress; returns F and F_t.
+  // |l|^2 = r2; gi: what the pair reads of grain i (the by-row loop loads it once per row).
+  // Adds -F to j and the pair's stress; returns F and F_t.
   struct Force {
     double x, y, tangential;
   };
+  struct RowGrain {
+    double vx, vy, vx_end, vy_end, radius, inv_mass, spin;  ///< spin = a_i omega_i
+  };
   // masked: std::true_type in the by-block loop (the Coulomb cap without a branch)
   auto touching_pair = [&](auto masked, std::uint32_t k, std::uint32_t i, std::uint32_t j, double dx, double dy, double dvx,
-                           double r2, double spin_i) -> Force {
-    const double ai = radius[i], reach = ai + radius[j];
+                           double r2, const RowGrain& gi) -> Force {
+    const double ai = gi.radius, reach = ai + radius[j];
     const double r = std::sqrt(r2);
     const double inv_r = 1.0 / r;
     const double nx = dx * inv_r, ny = dy * inv_r;
     const double overlap = reach - r;
-    const double dvx_half = vx[i] - vx[j] + dvx, dvy_half = vy[i] - vy[j];
-    const double vn = (vx_end[i] - vx_end[j] + dvx) * nx + (vy_end[i] - vy_end[j]) * ny;
-    const double vt = -dvx_half * ny + dvy_half * nx - (spin_i + radius[j] * omega[j]);
+    const double dvx_half = gi.vx - vx[j] + dvx, dvy_half = gi.vy - vy[j];
+    const double vn = (gi.vx_end - vx_end[j] + dvx) * nx + (gi.vy_end - vy_end[j]) * ny;
+    const double vt = -dvx_half * ny + dvy_half * nx - (gi.spin + radius[j] * omega[j]);
     const double weight = touching[k] ? 1.0 : law.first_step_weight(overlap, vn, dt);
     touching[k] = 1;
-    const ContactForce f = law.template force<decltype(masked)::value>(overlap, vn, vt, 1.0 / (inv_mass[i] + inv_mass[j]), ai * radius[j] / reach, dt,
-                                     history[k], weight);
+    const ContactForce f = law.template force<decltype(masked)::value>(overlap, vn, vt, 1.0 / (gi.inv_mass + inv_mass[j]),
+                                                                       ai * radius[j] / reach, dt, history[k], weight);
     const double Fx = f.normal * nx - f.tangential * ny;
     const double Fy = f.normal * ny + f.tangential * nx;
     fx[j] -= Fx;
@@ -164,7 +172,7 @@ void accumulate_contact_forces(const Grains& g, NeighborList& list, const Bounda
   if (kernel == ForceKernel::by_row) {
     for (std::size_t i = row_begin; i < row_end; ++i) {
       const double xi = x[i], yi = y[i], ai = radius[i];
-      const double spin_i = ai * omega[i];
+      const RowGrain gi{vx[i], vy[i], vx_end[i], vy_end[i], ai, inv_mass[i], ai * omega[i]};
       double fxi = 0, fyi = 0, ti = 0;
       for (std::uint32_t k = row_start[i]; k < row_start[i + 1]; ++k) {
         const std::uint32_t j = partner[k];
@@ -177,7 +185,7 @@ void accumulate_contact_forces(const Grains& g, NeighborList& list, const Bounda
           touching[k] = 0;
           continue;
         }
-        const Force f = touching_pair(std::false_type{}, k, std::uint32_t(i), j, dx, dy, dvx, r2, spin_i);
+        const Force f = touching_pair(std::false_type{}, k, std::uint32_t(i), j, dx, dy, dvx, r2, gi);
         fxi += f.x;
         fyi += f.y;
         ti -= ai * f.tangential;
@@ -223,8 +231,8 @@ void accumulate_contact_forces(const Grains& g, NeighborList& list, const Bounda
       double fxi = 0, fyi = 0, ti = 0;
       for (std::size_t c = 0; c < m; ++c) {
         const std::uint32_t k = pair[c], i = row_of[k];
-        const Force f = touching_pair(std::true_type{}, k, i, partner[k], sep[4 * c], sep[4 * c + 1], sep[4 * c + 2], sep[4 * c + 3],
-                                      spin[i - b]);
+        const RowGrain gi{vx[i], vy[i], vx_end[i], vy_end[i], radius[i], inv_mass[i], spin[i - b]};
+        const Force f = touching_pair(std::true_type{}, k, i, partner[k], sep[4 * c], sep[4 * c + 1], sep[4 * c + 2], sep[4 * c + 3], gi);
         const bool same_row = i == last_row;  // a row's first contact starts its sums from 0
         fxi = select_by_mask(same_row, fxi, 0.0) + f.x;
         fyi = select_by_mask(same_row, fyi, 0.0) + f.y;
