@@ -17,7 +17,8 @@
 //   the first tests every listed pair and writes the touching ones to a scratch list (always
 //   written, the count grows by the test's 0 or 1), the second computes their forces. Faster
 //   once the pattern is too long to be learned (57.8k grains: +65%).
-// KernelChoice times both after every list build and keeps the faster.
+// KernelChoice times both after every list build and keeps the faster (by block first, then by
+// row while the predictor learns).
 // kRecord = true also stores every contact (for the strip profiles); it is a compile-time switch
 // so that ordinary steps pay nothing for it.
 #include <algorithm>
@@ -45,35 +46,46 @@ struct ContactRecord {
 /// The force pass's two loops (see the top of this file).
 enum class ForceKernel : int { by_row = 0, by_block = 1 };
 
-/// Chooses the faster loop for one thread. After restart() (each list build) the first kWarmup
-/// passes run by row untimed (the branch predictor learns the new list's pattern, when it can:
-/// at 3.6k grains a pass by row took 135-165 us just after a build, 78-80 us from the 6th or 7th
-/// on), the next kTrials run by row and then kTrials by block, timed, and the loop with the
-/// shorter best pass runs until the next build. The by-row trials come right after the warm-up:
-/// passes by block in between cost the by-row ones what the predictor had learned (timed
-/// alternately, their best passes took 75-150 us, and by block was chosen after most builds at
-/// 3.6k, 6% slower there). The
-/// choice changes no result.
+/// Chooses the faster loop for one thread, after every list build (restart()): the first pass runs
+/// by block untimed (it pays for the caches the build has filled with other data: at 1.04e6 grains
+/// it took 1.3-1.7x the next ones), the next kTrials by block, timed (no branch to learn: at its
+/// speed from the first pass); then by row, each pass timed, until one is no slower than the best by block (by row
+/// is kept until the next build) or it gives up (by block is kept): after kRowPasses passes, or
+/// from the kGiveUpPass-th pass on, at a pass slower than kGiveUp times by block's best. By row
+/// needs passes to get fast: the branch predictor learns the new list's pattern, when it can.
+/// At 3.6k grains (one thread) a pass by row took 135-165 us just after a build and 78-80 us
+/// from the 6th or 7th on, by block 88-94 us from the first; at 57.8k by row stays about 1.7x
+/// by block, at 1.04e6 within 1-10%. (Timing the two loops alternately, passes by block in between cost the by-row
+/// ones what the predictor had learned, and by block was chosen after most builds at 3.6k, 6%
+/// slower there.) The choice changes no result.
 struct KernelChoice {
-  static constexpr int kWarmup = 8, kTrials = 3;
+  static constexpr int kTrials = 3, kRowPasses = 10, kGiveUpPass = 5;  // kTrials after 1 untimed
+  static constexpr double kGiveUp = 1.3;
   int pass = 0;
-  double seconds[2] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+  bool decided = false;
+  double block_best = std::numeric_limits<double>::infinity();
   ForceKernel chosen = ForceKernel::by_block;
 
-  void restart() { pass = 0, seconds[0] = seconds[1] = std::numeric_limits<double>::infinity(); }
-  bool timing() const { return pass >= kWarmup && pass < kWarmup + 2 * kTrials; }
+  void restart() { pass = 0, decided = false, block_best = std::numeric_limits<double>::infinity(); }
+  bool timing() const { return !decided; }
   ForceKernel next() const {
-    if (pass < kWarmup + kTrials) return ForceKernel::by_row;
-    return pass < kWarmup + 2 * kTrials ? ForceKernel::by_block : chosen;
+    if (decided) return chosen;
+    return pass < 1 + kTrials ? ForceKernel::by_block : ForceKernel::by_row;
   }
   /// After each pass that next() chose; `s`: its time, if timing() was true.
   void done(ForceKernel k, double s) {
-    if (timing()) {
-      seconds[int(k)] = std::min(seconds[int(k)], s);
-      if (pass + 1 == kWarmup + 2 * kTrials)
-        chosen = seconds[0] <= seconds[1] ? ForceKernel::by_row : ForceKernel::by_block;
+    if (decided) return;
+    if (k == ForceKernel::by_block) {
+      if (pass > 0) block_best = std::min(block_best, s);
+    } else {
+      const int row_pass = pass - kTrials;
+      if (s <= block_best) {
+        chosen = ForceKernel::by_row, decided = true;
+      } else if (row_pass >= kRowPasses || (row_pass >= kGiveUpPass && s > kGiveUp * block_best)) {
+        chosen = ForceKernel::by_block, decided = true;
+      }
     }
-    if (pass < kWarmup + 2 * kTrials) ++pass;
+    ++pass;
   }
 };
 
