@@ -46,18 +46,18 @@ struct ContactRecord {
 /// The force pass's two loops (see the top of this file).
 enum class ForceKernel : int { by_row = 0, by_block = 1 };
 
-/// Chooses the faster loop for one thread, after every list build (restart()): the first pass runs
-/// by block untimed (it pays for the caches the build has filled with other data: at 1.04e6 grains
-/// it took 1.3-1.7x the next ones), the next kTrials by block, timed (no branch to learn: at its
-/// speed from the first pass); then by row, each pass timed, until one is no slower than the best by block (by row
-/// is kept until the next build) or it gives up (by block is kept): after kRowPasses passes, or
-/// from the kGiveUpPass-th pass on, at a pass slower than kGiveUp times by block's best. By row
-/// needs passes to get fast: the branch predictor learns the new list's pattern, when it can.
-/// At 3.6k grains (one thread) a pass by row took 135-165 us just after a build and 78-80 us
-/// from the 6th or 7th on, by block 88-94 us from the first; at 57.8k by row stays about 1.7x
-/// by block, at 1.04e6 within 1-10%. (Timing the two loops alternately, passes by block in between cost the by-row
-/// ones what the predictor had learned, and by block was chosen after most builds at 3.6k, 6%
-/// slower there.) The choice changes no result.
+/// Chooses the faster loop for one thread, after every list build (restart()). The first pass
+/// runs by block untimed (it pays for the caches the build has filled with other data: at 1.04e6
+/// grains it took 1.3-1.7x the next ones), the next kTrials by block, timed (no branch to learn:
+/// at its speed from the first pass); then by row, each pass timed, until one is no slower than
+/// the best by block (by row is kept until the next build) or it gives up (by block is kept):
+/// after kRowPasses passes, or from the kGiveUpPass-th pass on at a pass slower than kGiveUp
+/// times by block's best. By row needs passes to get fast: the branch predictor learns the new
+/// list's pattern, when it can. At 3.6k grains (one thread) a pass by row took 135-165 us just
+/// after a build and 78-80 us from the 6th or 7th on, by block 88-94 us from the first; at 57.8k
+/// by row stays about 1.8x by block, at 1.04e6 within 1-10%. (Timing the two loops alternately,
+/// passes by block in between cost the by-row ones what the predictor had learned, and by block
+/// was chosen after most builds at 3.6k, 6% slower there.) The choice changes no result.
 struct KernelChoice {
   static constexpr int kTrials = 3, kRowPasses = 10, kGiveUpPass = 5;  // kTrials after 1 untimed
   static constexpr double kGiveUp = 1.3;
