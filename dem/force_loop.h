@@ -46,20 +46,20 @@ struct ContactRecord {
 /// The force pass's two loops (see the top of this file).
 enum class ForceKernel : int { by_row = 0, by_block = 1 };
 
-/// Chooses the faster loop for one thread, after every list build (restart()). The first pass
-/// runs by block untimed (it pays for the caches the build has filled with other data: at 1.04e6
-/// grains it took 1.3-1.7x the next ones), the next kTrials by block, timed (no branch to learn:
-/// at its speed from the first pass); then by row, each pass timed, until one is no slower than
+/// Chooses the faster loop for one thread, after every list build (restart()). The first kTrials
+/// passes run by block, timed (no branch to learn: at its speed from the first pass, but for the
+/// caches the build has filled with other data: at 1.04e6 grains the first pass took 1.3-1.7x the
+/// next ones, so the best pass counts); then by row, each pass timed, until one is no slower than
 /// the best by block (by row is kept until the next build) or it gives up (by block is kept):
 /// after kRowPasses passes, or from the kGiveUpPass-th pass on at a pass slower than kGiveUp
 /// times by block's best. By row needs passes to get fast: the branch predictor learns the new
 /// list's pattern, when it can. At 3.6k grains (one thread) a pass by row took 135-165 us just
 /// after a build and 78-80 us from the 6th or 7th on, by block 88-94 us from the first; at 57.8k
-/// by row stays about 1.8x by block, at 1.04e6 within 1-10%. (Timing the two loops alternately,
+/// by row stays about 1.8x by block, at 1.04e6 within 1-11%. (Timing the two loops alternately,
 /// passes by block in between cost the by-row ones what the predictor had learned, and by block
 /// was chosen after most builds at 3.6k, 6% slower there.) The choice changes no result.
 struct KernelChoice {
-  static constexpr int kTrials = 3, kRowPasses = 10, kGiveUpPass = 5;  // kTrials after 1 untimed
+  static constexpr int kTrials = 3, kRowPasses = 10, kGiveUpPass = 5;
   static constexpr double kGiveUp = 1.3;
   int pass = 0;
   bool decided = false;
@@ -70,15 +70,15 @@ struct KernelChoice {
   bool timing() const { return !decided; }
   ForceKernel next() const {
     if (decided) return chosen;
-    return pass < 1 + kTrials ? ForceKernel::by_block : ForceKernel::by_row;
+    return pass < kTrials ? ForceKernel::by_block : ForceKernel::by_row;
   }
   /// After each pass that next() chose; `s`: its time, if timing() was true.
   void done(ForceKernel k, double s) {
     if (decided) return;
     if (k == ForceKernel::by_block) {
-      if (pass > 0) block_best = std::min(block_best, s);
+      block_best = std::min(block_best, s);
     } else {
-      const int row_pass = pass - kTrials;
+      const int row_pass = pass - kTrials + 1;
       if (s <= block_best) {
         chosen = ForceKernel::by_row, decided = true;
       } else if (row_pass >= kRowPasses || (row_pass >= kGiveUpPass && s > kGiveUp * block_best)) {

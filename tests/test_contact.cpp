@@ -257,9 +257,9 @@ TEST_CASE("the force pass's two loops give bit for bit the same run, and so does
 
 TEST_CASE("the timed choice keeps by row once a pass by row is as fast as by block, else by block",
           "[contact][force-loop]") {
-  // Pass times fed to KernelChoice as a force pass would after a list build: first by block (the
-  // first pass untimed: slow, its caches cold after the build), then by row while the branch
-  // predictor learns (its passes get faster).
+  // Pass times fed to KernelChoice as a force pass would after a list build: first by block (its
+  // first pass slow, the caches cold after the build), then by row while the branch predictor
+  // learns (its passes get faster).
   using nlgran::dem::ForceKernel;
   using nlgran::dem::KernelChoice;
   // feeds block times, then row times, until the choice is made; returns the passes by row run
@@ -281,21 +281,21 @@ TEST_CASE("the timed choice keeps by row once a pass by row is as fast as by blo
   };
   KernelChoice c;
   // a small system: by row learns within a few passes and ends faster (us, as measured at 3.6k)
-  CHECK(run(c, {300, 91, 89, 93}, {160, 120, 100, 92, 88, 80}) == 5);
+  CHECK(run(c, {300, 91, 89}, {160, 120, 100, 92, 88, 80}) == 5);
   CHECK(c.next() == ForceKernel::by_row);
   CHECK_FALSE(c.timing());
   // the next list build starts over; a large system: by row stays far slower, given up at pass 5
   c.restart();
   CHECK(c.timing());
   CHECK(c.next() == ForceKernel::by_block);
-  CHECK(run(c, {5000, 1600, 1550, 1590}, {2900, 2850, 2800, 2820, 2830, 2810}) == KernelChoice::kGiveUpPass);
+  CHECK(run(c, {5000, 1600, 1550}, {2900, 2850, 2800, 2820, 2830, 2810}) == KernelChoice::kGiveUpPass);
   CHECK(c.next() == ForceKernel::by_block);
   // by row close to by block but never as fast: given up after kRowPasses
   c.restart();
-  CHECK(run(c, {100, 100, 100, 100}, std::vector<double>(20, 110)) == KernelChoice::kRowPasses);
+  CHECK(run(c, {100, 100, 100}, std::vector<double>(20, 110)) == KernelChoice::kRowPasses);
   CHECK(c.next() == ForceKernel::by_block);
   // an outlier block pass (an interrupt) does not count: the best of the trials does
   c.restart();
-  CHECK(run(c, {100, 100, 400, 100}, {150, 120, 101, 99}) == 4);
+  CHECK(run(c, {100, 400, 100}, {150, 120, 101, 99}) == 4);
   CHECK(c.next() == ForceKernel::by_row);
 }
