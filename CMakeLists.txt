@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(nlgran VERSION 0.2.2 LANGUAGES C CXX)   # C: FindHDF5 compiles a C probe
+project(nlgran VERSION 0.2.3 LANGUAGES C CXX)   # C: FindHDF5 compiles a C probe
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -76,6 +76,14 @@ add_library(nlgran_dem
   dem/steadiness.cpp
   dem/configuration.cpp)
 target_include_directories(nlgran_dem PUBLIC ${PROJECT_SOURCE_DIR})
+# The measurements' statistics round the same on every x86 machine: GCC contracts a*b+c into one
+# FMA as -mtune (native) and the vector width decide (the FMA is left out of chains of sums for
+# znver3, not for other CPUs), and GCC 12's straight-line vectoriser fuses a*b-c*d even under
+# -ffp-contract=off; these files get neither, so a run's diffusivities, fits, error bars and trends
+# depend only on its trajectory (the golden runs compare run files bit for bit).
+set_source_files_properties(dem/strip_profiles.cpp dem/msd_recorder.cpp dem/diffusivity_fit.cpp dem/local_law_fit.cpp
+                            dem/flow_measurement.cpp dem/cage_tracker.cpp dem/steadiness.cpp
+                            PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-tree-slp-vectorize")
 target_link_libraries(nlgran_dem PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen)
 
 # continuum: the local law, non-local fluidity (steady; dynamic with SUNDIALS) and scaling models

@@ -2,8 +2,9 @@
 # The quick scenes on one thread give run files identical, dataset for dataset and bit for bit, to
 # the references in tests/golden (wall time and version aside): a refactoring of the engine, the
 # driver or the measurements that changes any result shows here. The references are made by this
-# build configuration (Release, -march=native) on a CPU with FMA; elsewhere the compiler may
-# contract other products, so the test is skipped (exit 77) without FMA.
+# build configuration (Release, -march=native) on a CPU with FMA; without FMA the engine's products
+# round otherwise, so the test is skipped (exit 77). The statistics are compiled without FMA
+# contraction (CMakeLists.txt), so that the CPU's tuning does not change their last bits.
 # --threads N runs them on N threads (tests/golden/two-threads: a two-thread run is reproducible
 # too, its force sums reduced in a fixed order, but not bit for bit the one-thread run).
 # Regenerate after an intended change of results (and say why in the commit):
