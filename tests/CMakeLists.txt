@@ -160,3 +160,15 @@ foreach(flow psg-H20 pf-H20)
   set_tests_properties(validation_lammps_${flow} PROPERTIES LABELS validation SKIP_RETURN_CODE 77 TIMEOUT 3600 PROCESSORS 2
                        ENVIRONMENT "SET=--set run.dt_fraction=0.01")
 endforeach()
+# The longest tests start first (CTest runs a higher COST earlier; a clean clone has no timings
+# of earlier runs): seconds on one core of the 2-core VM, sanitizer build in the comment. Started
+# in list order, study_tiny (228 s with the sanitizers) began last and ran alone at the end.
+foreach(t_cost study_tiny:230 fuzz:90 lammps_cross_check:105 golden_runs:55 cli_resume:60 golden_runs_two_threads:25
+               contact_laws_mu:20 threads_independent:45)
+  string(REPLACE ":" ";" t_cost "${t_cost}")
+  list(GET t_cost 0 t)
+  list(GET t_cost 1 cost)
+  if(TEST ${t})
+    set_tests_properties(${t} PROPERTIES COST ${cost})
+  endif()
+endforeach()
