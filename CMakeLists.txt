@@ -78,9 +78,11 @@ add_library(nlgran_dem
 target_include_directories(nlgran_dem PUBLIC ${PROJECT_SOURCE_DIR})
 # The measurements' statistics round the same on every x86 machine: GCC contracts a*b+c into one
 # FMA as -mtune (native) and the vector width decide (the FMA is left out of chains of sums for
-# znver3, not for other CPUs), and GCC 12's straight-line vectoriser fuses a*b-c*d even under
-# -ffp-contract=off; these files get neither, so a run's diffusivities, fits, error bars and trends
-# depend only on its trajectory (the golden runs compare run files bit for bit).
+# znver3, not for other CPUs), and under -ffp-contract=off GCC 12 still fused a*b-c*d in one of
+# the force pass's loops (the same two products, results 1 ulp apart; taken to be the
+# straight-line vectoriser, not proven); these files get neither, so a run's diffusivities, fits,
+# error bars and trends depend only on its trajectory (the golden runs compare run files bit for
+# bit).
 set_source_files_properties(dem/strip_profiles.cpp dem/msd_recorder.cpp dem/diffusivity_fit.cpp dem/local_law_fit.cpp
                             dem/flow_measurement.cpp dem/cage_tracker.cpp dem/steadiness.cpp
                             PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-tree-slp-vectorize")

@@ -161,14 +161,13 @@ foreach(flow psg-H20 pf-H20)
                        ENVIRONMENT "SET=--set run.dt_fraction=0.01")
 endforeach()
 # The longest tests start first (CTest runs a higher COST earlier; a clean clone has no timings
-# of earlier runs): seconds on one core of the 2-core VM, sanitizer build in the comment. Started
-# in list order, study_tiny (228 s with the sanitizers) began last and ran alone at the end.
-foreach(t_cost study_tiny:230 fuzz:90 lammps_cross_check:105 golden_runs:55 cli_resume:60 golden_runs_two_threads:25
-               contact_laws_mu:20 threads_independent:45)
-  string(REPLACE ":" ";" t_cost "${t_cost}")
-  list(GET t_cost 0 t)
-  list(GET t_cost 1 cost)
-  if(TEST ${t})
+# of earlier runs, and in list order fuzz and study_tiny began last and ran alone at the end).
+# COST: about the most seconds each took in the clean-clone CI runs on the 2-core family-25 VM.
+set(long_tests study_tiny 230 lammps_cross_check 105 fuzz 90 cli_resume 60 golden_runs 55 threads_independent 45
+               golden_runs_two_threads 25 contact_laws_mu 20)
+while(long_tests)
+  list(POP_FRONT long_tests t cost)
+  if(TEST ${t})  # the golden runs exist only in native builds
     set_tests_properties(${t} PROPERTIES COST ${cost})
   endif()
-endforeach()
+endwhile()
