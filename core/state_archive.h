@@ -29,8 +29,8 @@ class StateWriter {
     const char* p = reinterpret_cast<const char*>(&v);
     buf_.append(p, sizeof(T));
   }
-  template <class T>
-  void put(const std::vector<T>& v) {
+  template <class T, class A>
+  void put(const std::vector<T, A>& v) {
     put(std::uint64_t(v.size()));
     if constexpr (std::is_trivially_copyable_v<T>) {
       if (!v.empty()) buf_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
@@ -68,8 +68,8 @@ class StateReader {
     std::memcpy(&v, buf_.data() + pos_, sizeof(T));
     pos_ += sizeof(T);
   }
-  template <class T>
-  void get(std::vector<T>& v) {
+  template <class T, class A>
+  void get(std::vector<T, A>& v) {
     std::uint64_t n = 0;
     get(n);
     if constexpr (std::is_trivially_copyable_v<T>) {

@@ -280,7 +280,7 @@ class Engine {
     if (list.row_of.size() != list.pairs()) list.index_rows();  // after a checkpoint's load
     if (vx_end_.size() == n && buffers_.size() == std::size_t(threads_)) return;
     buffers_.resize(std::size_t(threads_));
-    extra_.assign(std::size_t(threads_ - 1) * 3, std::vector<double>(n, 0.0));
+    extra_.assign(std::size_t(threads_ - 1) * 3, GrainArray<double>(n, 0.0));
     max_d2_.assign(std::size_t(threads_), 0.0);
     expired_.assign(std::size_t(threads_), 0);
     kinetic_.assign(std::size_t(threads_), 0.0);
@@ -415,13 +415,13 @@ class Engine {
   int threads_;
   TeamProgress progress_{threads_};
   std::vector<ForceBuffer> buffers_;
-  std::vector<std::vector<double>> extra_;  ///< force arrays of threads 1.. (fx, fy, torque each)
+  std::vector<GrainArray<double>> extra_;  ///< force arrays of threads 1.. (fx, fy, torque each)
   std::vector<double> max_d2_, kinetic_;
   std::vector<char> expired_;  ///< each thread's decision this step: the list must be rebuilt
-  std::vector<double> vx_end_, vy_end_;  ///< velocities predicted at the end of the step (dashpot)
+  GrainArray<double> vx_end_, vy_end_;  ///< velocities predicted at the end of the step (dashpot)
   std::vector<std::size_t> row_bounds_;
   std::vector<std::vector<Span>> reach_;  ///< per thread, derived from the list and row_bounds_ (find_reach)
-  std::vector<double> displacement_x_, displacement_y_;
+  GrainArray<double> displacement_x_, displacement_y_;
   double max_displacement2_ = 0, time_since_build_ = 0, height_at_build_ = 1, a_max_ = 0;
 };
 

@@ -7,20 +7,25 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/staggered_allocator.h"
 #include "core/state_archive.h"
-
 #include "core/units.h"
 
 namespace nlgran::dem {
 
+/// A per-grain array: a vector whose large allocations start at staggered cache lines
+/// (core/staggered_allocator.h), so that the loops over many such arrays do not thrash the cache.
+template <class T>
+using GrainArray = std::vector<T, StaggeredAllocator<T>>;
+
 struct Grains {
-  std::vector<double> x, y;            ///< centre, wrapped into the box
-  std::vector<double> vx, vy, omega;   ///< translational and angular velocity
-  std::vector<double> fx, fy, torque;  ///< total force and torque of the last force pass
-  std::vector<double> radius;          ///< a_i = d_i / 2
-  std::vector<double> mass, inv_mass, inv_inertia;
-  std::vector<std::int32_t> image_y;   ///< periodic crossings in y: unwrapped y = y + image_y H
-  std::vector<std::uint32_t> id;       ///< creation index: stays with the grain when arrays are reordered
+  GrainArray<double> x, y;            ///< centre, wrapped into the box
+  GrainArray<double> vx, vy, omega;   ///< translational and angular velocity
+  GrainArray<double> fx, fy, torque;  ///< total force and torque of the last force pass
+  GrainArray<double> radius;          ///< a_i = d_i / 2
+  GrainArray<double> mass, inv_mass, inv_inertia;
+  GrainArray<std::int32_t> image_y;   ///< periodic crossings in y: unwrapped y = y + image_y H
+  GrainArray<std::uint32_t> id;       ///< creation index: stays with the grain when arrays are reordered
 
   std::size_t size() const { return x.size(); }
 

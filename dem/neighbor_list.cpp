@@ -6,8 +6,8 @@
 
 namespace nlgran::dem {
 
-void NeighborList::build(const std::vector<double>& x, const std::vector<double>& y,
-                         const std::vector<double>& radius, const BoxImages& box, double skin,
+void NeighborList::build(const GrainArray<double>& x, const GrainArray<double>& y,
+                         const GrainArray<double>& radius, const BoxImages& box, double skin,
                          const std::vector<std::uint32_t>& old_index_of, int threads) {
   const std::size_t n = x.size();
   old_row_start_.swap(row_start);

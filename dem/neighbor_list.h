@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/state_archive.h"
+#include "dem/grains.h"
 
 namespace nlgran::dem {
 
@@ -55,8 +56,8 @@ class NeighborList {
   /// Build from positions and radii. `old_index_of` maps a grain's new index to its index in the
   /// previous list (empty: unchanged order), so history follows grains that were reordered.
   /// Throws std::invalid_argument if the box is narrower than three cells.
-  void build(const std::vector<double>& x, const std::vector<double>& y,
-             const std::vector<double>& radius, const BoxImages& box, double skin,
+  void build(const GrainArray<double>& x, const GrainArray<double>& y,
+             const GrainArray<double>& radius, const BoxImages& box, double skin,
              const std::vector<std::uint32_t>& old_index_of = {}, int threads = 1);
 
   /// The order that sorts grains by cell (row-major), from the last build: for locality.

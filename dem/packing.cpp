@@ -46,7 +46,7 @@ void place_at_random(const PackingRequest& req, const std::vector<double>& diame
 bool grow_without_overlaps(const PackingRequest& req, Grains& grains) {
   const std::size_t n = grains.size();
   const BoxImages box{req.length, req.height, req.periodic_y, 0.0};
-  std::vector<double> scaled(n), shift_x(n), shift_y(n);
+  GrainArray<double> scaled(n), shift_x(n), shift_y(n);
   NeighborList list;
   // The list holds every pair closer than a_i + a_j + skin at its build (radii scaled by the
   // growth then); it is rebuilt when grains could have closed that margin: twice the largest
@@ -74,7 +74,7 @@ bool grow_without_overlaps(const PackingRequest& req, Grains& grains) {
     for (std::size_t i = 0; i < n; ++i) scaled[i] = growth * grains.radius[i];
     if (!built || 2 * std::sqrt(max_moved2) + 2 * a_max * (growth - growth_at_build) > kSkin) {
       // positions relative to y_min for the neighbour search
-      std::vector<double> yrel(grains.y);
+      GrainArray<double> yrel(grains.y);
       for (auto& v : yrel) v -= req.y_min;
       list.build(grains.x, yrel, scaled, box, kSkin);
       built = true, growth_at_build = growth, max_moved2 = 0;

@@ -1,0 +1,59 @@
+#pragma once
+// An allocator for the large arrays that one loop streams through together (the grains' structure
+// of arrays, the engine's buffers): each allocation of 64 KiB or more starts at a different offset
+// within a 4 KiB page, in steps of one cache line.
+//
+// Why: glibc serves every allocation of 128 KiB or more with its own mmap, so all large arrays
+// start 16 bytes into a page, and element i of every array has the same address modulo 4096. The
+// L1 data cache picks its set from those 12 bits (64 sets of 8 ways), so a loop over i that
+// touches 14 such arrays (the drift) evicts its own lines on every iteration, and loads alias
+// earlier stores of other arrays (4K aliasing). Measured on the plane-shear bench of 291k grains,
+// one thread: 7.7e6 particle-steps/s with page-aligned arrays, 1.4e7 with staggered ones, about
+// the rate at 3.6k grains, whose arrays are small enough for the heap.
+// Small allocations are passed to the heap as they are (aligned to 64 bytes). Stateless: any two
+// instances are equal, so vectors swap, move and copy as with std::allocator.
+#include <cstddef>
+#include <cstdint>
+#include <new>
+
+namespace nlgran {
+
+namespace detail {
+inline std::size_t next_stagger() {
+  // 61 lines apart from one allocation to the next (61 is prime to the 64 lines of a page), so
+  // that any 64 consecutive large allocations start in 64 different L1 sets
+  thread_local std::size_t k = 0;
+  k = (k + 61) % 64;
+  return k;
+}
+}  // namespace detail
+
+template <class T>
+struct StaggeredAllocator {
+  using value_type = T;
+  static constexpr std::size_t kLine = 64, kPage = 4096, kLarge = 64 * 1024;
+
+  StaggeredAllocator() noexcept = default;
+  template <class U>
+  StaggeredAllocator(const StaggeredAllocator<U>&) noexcept {}
+
+  T* allocate(std::size_t n) {
+    if (n > (SIZE_MAX - kPage - kLine) / sizeof(T)) throw std::bad_array_new_length();
+    const std::size_t bytes = n * sizeof(T);
+    const std::size_t offset = bytes >= kLarge ? detail::next_stagger() * kLine : 0;
+    // one line in front for the raw pointer, then the offset, aligned to a line
+    char* raw = static_cast<char*>(::operator new(bytes + offset + 2 * kLine));
+    const std::uintptr_t start = (reinterpret_cast<std::uintptr_t>(raw) + kLine) / kLine * kLine + offset;
+    char* p = reinterpret_cast<char*>(start);
+    reinterpret_cast<char**>(p)[-1] = raw;
+    return reinterpret_cast<T*>(p);
+  }
+  void deallocate(T* p, std::size_t) noexcept { ::operator delete(reinterpret_cast<char**>(p)[-1]); }
+
+  template <class U>
+  bool operator==(const StaggeredAllocator<U>&) const noexcept { return true; }
+  template <class U>
+  bool operator!=(const StaggeredAllocator<U>&) const noexcept { return false; }
+};
+
+}  // namespace nlgran
