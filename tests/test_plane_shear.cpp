@@ -2,6 +2,7 @@
 // engine's threading (progress waits between phases, a smaller team than asked).
 #include <omp.h>
 
+#include <algorithm>
 #include <atomic>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -9,6 +10,7 @@
 
 #include "core/scene.h"
 #include "dem/contact_law.h"
+#include "dem/grains.h"
 #include "dem/simulation.h"
 #include "dem/team_progress.h"
 
@@ -159,4 +161,32 @@ TEST_CASE("a short run produces every profile with error bars and counts", "[pla
     INFO(name);
     CHECK(data.bulk.at(name).value == Approx(mean).epsilon(1e-9));
   }
+}
+
+TEST_CASE("large per-grain arrays start in different cache sets of a page, line aligned; small ones as the heap gives them",
+          "[engine][allocator]") {
+  using nlgran::dem::GrainArray;
+  // 16 arrays of 32k doubles (256 KiB: glibc would mmap each one at the same offset in a page)
+  std::vector<GrainArray<double>> arrays;
+  for (int k = 0; k < 16; ++k) arrays.emplace_back(std::size_t(1) << 15, double(k));
+  std::vector<std::uintptr_t> line_in_page;
+  for (const auto& a : arrays) {
+    const auto p = reinterpret_cast<std::uintptr_t>(a.data());
+    CHECK(p % 64 == 0);
+    line_in_page.push_back(p % 4096 / 64);
+  }
+  std::sort(line_in_page.begin(), line_in_page.end());
+  CHECK(std::adjacent_find(line_in_page.begin(), line_in_page.end()) == line_in_page.end());
+  // the contents survive copy, move, growth and swap (each reallocation takes a new offset)
+  GrainArray<double> copy = arrays[3];
+  copy.resize(copy.size() * 3, -1.0);
+  CHECK(copy[0] == 3.0);
+  CHECK(copy.back() == -1.0);
+  GrainArray<double> moved = std::move(arrays[5]);
+  moved.swap(arrays[6]);
+  CHECK(moved.front() == 6.0);
+  CHECK(arrays[6].back() == 5.0);
+  GrainArray<std::uint8_t> small(100, 7);
+  CHECK(reinterpret_cast<std::uintptr_t>(small.data()) % 64 == 0);
+  CHECK(small[99] == 7);
 }
