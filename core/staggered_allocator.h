@@ -7,9 +7,10 @@
 // start 16 bytes into a page, and element i of every array has the same address modulo 4096. The
 // L1 data cache picks its set from those 12 bits (64 sets of 8 ways), so a loop over i that
 // touches 14 such arrays (the drift) evicts its own lines on every iteration, and loads alias
-// earlier stores of other arrays (4K aliasing). Measured on the plane-shear bench of 291k grains,
-// one thread: 7.7e6 particle-steps/s with page-aligned arrays, 1.4e7 with staggered ones, about
-// the rate at 3.6k grains, whose arrays are small enough for the heap.
+// earlier stores of other arrays (4K aliasing). Measured on an AMD EPYC of family 25 (Zen 3: 32 KiB
+// 8-way L1), the plane-shear bench on one thread: 291k grains 7.7e6 particle-steps/s with
+// page-aligned arrays, 1.5e7 with staggered ones; 1.04e6 grains 7.75e6 -> 1.14e7
+// (docs/performance.md, "Arrays that share a cache set").
 // Small allocations are passed to the heap as they are (aligned to 64 bytes). Stateless: any two
 // instances are equal, so vectors swap, move and copy as with std::allocator.
 #include <cstddef>
