@@ -5,12 +5,12 @@
 //
 // Why: glibc serves every allocation of 128 KiB or more with its own mmap, so all large arrays
 // start 16 bytes into a page, and element i of every array has the same address modulo 4096. The
-// L1 data cache picks its set from those 12 bits (64 sets of 8 ways), so a loop over i that
-// touches 14 such arrays (the drift) evicts its own lines on every iteration, and loads alias
-// earlier stores of other arrays (4K aliasing). Measured on an AMD EPYC of family 25 (Zen 3: 32 KiB
-// 8-way L1), the plane-shear bench on one thread: 291k grains 7.7e6 particle-steps/s with
-// page-aligned arrays, 1.5e7 with staggered ones; 1.04e6 grains 7.75e6 -> 1.14e7
-// (docs/performance.md, "Arrays that share a cache set").
+// L1 data cache picks its set from those 12 bits (Zen 3: 64 sets of 8 ways), so a loop over i that
+// touches 14 such arrays (the drift) evicts its own lines on every iteration (loads that alias
+// earlier stores at the same page offset may add to it; not measured apart). Measured on an AMD
+// EPYC of family 25 (Zen 3: 32 KiB 8-way L1), the plane-shear bench on one thread: 291k grains
+// 7.7e6 particle-steps/s with page-aligned arrays, 1.5e7 with staggered ones; 1.04e6 grains 7.75e6
+// -> 1.14e7 (docs/performance.md, "Arrays that share a cache set").
 // Small allocations are passed to the heap as they are (aligned to 64 bytes). Stateless: any two
 // instances are equal, so vectors swap, move and copy as with std::allocator.
 #include <cstddef>
@@ -32,18 +32,19 @@ inline std::size_t next_stagger() {
 template <class T>
 struct StaggeredAllocator {
   using value_type = T;
-  static constexpr std::size_t kLine = 64, kPage = 4096, kLarge = 64 * 1024;
+  static constexpr std::size_t kLine = 64, kLarge = 64 * 1024;
+  static constexpr std::size_t kPad = 64 * kLine + kLine;  ///< the largest offset (63 lines), the line in front, the rounding
 
   StaggeredAllocator() noexcept = default;
   template <class U>
   StaggeredAllocator(const StaggeredAllocator<U>&) noexcept {}
 
   T* allocate(std::size_t n) {
-    if (n > (SIZE_MAX - kPage - kLine) / sizeof(T)) throw std::bad_array_new_length();
+    if (n > (SIZE_MAX - kPad) / sizeof(T)) throw std::bad_array_new_length();
     const std::size_t bytes = n * sizeof(T);
     const std::size_t offset = bytes >= kLarge ? detail::next_stagger() * kLine : 0;
     // one line in front for the raw pointer, then the offset, aligned to a line
-    char* raw = static_cast<char*>(::operator new(bytes + offset + 2 * kLine));
+    char* raw = static_cast<char*>(::operator new(bytes + offset + 2 * kLine));  // <= bytes + kPad
     const std::uintptr_t start = (reinterpret_cast<std::uintptr_t>(raw) + kLine) / kLine * kLine + offset;
     char* p = reinterpret_cast<char*>(start);
     reinterpret_cast<char**>(p)[-1] = raw;

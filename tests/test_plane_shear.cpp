@@ -163,7 +163,7 @@ TEST_CASE("a short run produces every profile with error bars and counts", "[pla
   }
 }
 
-TEST_CASE("large per-grain arrays start in different cache sets of a page, line aligned; small ones as the heap gives them",
+TEST_CASE("large per-grain arrays start in different cache sets of a page, line aligned; small ones line aligned",
           "[engine][allocator]") {
   using nlgran::dem::GrainArray;
   // 16 arrays of 32k doubles (256 KiB: glibc would mmap each one at the same offset in a page)
