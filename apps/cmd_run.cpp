@@ -8,6 +8,7 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <optional>
@@ -167,9 +168,12 @@ int run_command(const RunOptions& o) {
     std::printf("  I = %.5g +- %.2g   mu = %.4f +- %.4f   phi = %.4f   sigma_yy = %.4f +- %.4f\n",
                 b.at("inertial_number").value, b.at("inertial_number").err, b.at("mu").value,
                 b.at("mu").err, b.at("phi").value, b.at("sigma_yy").value, b.at("sigma_yy").err);
-    std::printf("  dv = %.4g   D = %.4g +- %.2g (fit over t = %.3g..%.3g t_i)\n", b.at("dv").value,
-                b.at("diffusivity").value, b.at("diffusivity").err,
-                data.diffusivity_window.at("t_min"), data.diffusivity_window.at("t_max"));
+    const auto& D = b.at("diffusivity");
+    if (std::isfinite(D.value))
+      std::printf("  dv = %.4g   D = %.4g +- %.2g (fit over t = %.3g..%.3g t_i)\n", b.at("dv").value, D.value, D.err,
+                  data.diffusivity_window.at("t_min"), data.diffusivity_window.at("t_max"));
+    else
+      std::printf("  dv = %.4g   D: none (no diffusive window: see the warnings)\n", b.at("dv").value);
   }
   return 0;
 }

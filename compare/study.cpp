@@ -782,8 +782,9 @@ RunData merge_seeds(const std::vector<const RunData*>& seeds) {
   for (auto& [name, b] : out.bulk) {
     std::vector<double> v, e;
     for (const RunData* r : seeds)
-      if (r->bulk.count(name)) v.push_back(r->bulk.at(name).value), e.push_back(r->bulk.at(name).err);
-    b = over_seeds(v, e);
+      if (r->bulk.count(name) && std::isfinite(r->bulk.at(name).value))  // as the profiles: seeds without one skipped
+        v.push_back(r->bulk.at(name).value), e.push_back(r->bulk.at(name).err);
+    b = v.empty() ? ScalarWithError{kNaN, kNaN} : over_seeds(v, e);
   }
   out.stats.wall_seconds = 0;
   for (const RunData* r : seeds) {

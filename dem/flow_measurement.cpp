@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <limits>
+#include <sstream>
 
 #include "dem/diffusivity_fit.h"
 
@@ -170,12 +172,21 @@ void FlowMeasurement::finish(RunData& data, const StripGrid& mean_grid, std::opt
   bulk_criteria.shear_rate = std::fabs(data.bulk["shear_rate"].value);
   bulk_criteria.caging_alpha = plan_.caging_alpha;
   const DiffusivityFit bulk_fit = fit_diffusivity(data.msd.t, data.msd.bulk_value, bulk_groups, bulk_criteria);
-  data.bulk["diffusivity"] = {bulk_fit.value, bulk_fit.err};
+  // as for the strips: no diffusive window (or a fit that is not positive), no estimate: NaN for
+  // the value, its error and the window (the fallback fit over the last lags is no diffusivity)
+  const bool estimate = bulk_fit.diffusive && bulk_fit.value > 0;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  data.bulk["diffusivity"] = estimate ? ScalarWithError{bulk_fit.value, bulk_fit.err} : ScalarWithError{nan, nan};
   data.bulk["alpha_min"] = {bulk_fit.alpha_min, bulk_fit.alpha_min_err};
   data.bulk["diffusion_onset_strain"] = {bulk_fit.onset_time * bulk_criteria.shear_rate, 0};
-  data.diffusivity_window = {{"t_min", bulk_fit.t_min}, {"t_max", bulk_fit.t_max}};
-  if (!bulk_fit.diffusive)
-    warnings.push_back("the bulk MSD has no diffusive window: run longer for a reliable diffusivity");
+  data.diffusivity_window = {{"t_min", estimate ? bulk_fit.t_min : nan}, {"t_max", estimate ? bulk_fit.t_max : nan}};
+  if (!estimate) {
+    std::ostringstream o;
+    o << "the bulk MSD has no diffusive window within its trusted lags (to " << std::setprecision(3)
+      << bulk_fit.trusted_until << " t_i, a tenth of the measurement, a strain of "
+      << bulk_fit.trusted_until * bulk_criteria.shear_rate << "): no diffusivity; run longer";
+    warnings.push_back(o.str());
+  }
 }
 
 }  // namespace nlgran::dem
