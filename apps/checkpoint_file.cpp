@@ -1,12 +1,11 @@
 #include "apps/checkpoint_file.h"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <sstream>
 
+#include "apps/commands.h"
 #include "core/atomic_file.h"
 #include "core/checksum.h"
 #include "core/error.h"
@@ -62,7 +61,7 @@ StateReader read_checkpoint(const std::string& path, const Scene& scene, int& th
     throw InputError(path +
                      ": the checkpoint was written for another scene (its text differs from " +
                      scene.source_path + ")");
-  const int hardware = std::max(1, omp_get_num_procs());
+  const int hardware = max_threads();  // the CPUs of every OpenMP place (see main.cpp)
   if (t < 1 || t > hardware)
     throw InputError(path + ": the checkpoint was written with " + std::to_string(t) +
                      " threads; this machine has " + std::to_string(hardware) +

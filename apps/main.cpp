@@ -12,7 +12,9 @@
 #include "core/provenance.h"
 
 namespace nlgran::apps {
-int max_threads() { return std::max(1, omp_get_num_procs()); }
+// With OMP_PROC_BIND set, libgomp binds the initial thread to one place before main, and
+// omp_get_num_procs() counts only that place's CPUs: the places then tell the cores there are.
+int max_threads() { return std::max({1, omp_get_num_procs(), omp_get_num_places()}); }
 }  // namespace nlgran::apps
 
 int main(int argc, char** argv) {

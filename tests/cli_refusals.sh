@@ -25,6 +25,14 @@ check walled_missing "drive.wall_velocity" run "$data/psg_no_velocity.toml" -o "
 check broken "invalid TOML" run "$data/broken.toml" -o "$work/run.h5" --quiet
 check missing_file "File does not exist" run "$data/does_not_exist.toml" -o "$work/run.h5"
 check bad_threads "not in range 1 to" run "$data/misspelt.toml" -o "$work/run.h5" --threads 0
+# With OpenMP's thread binding on (OMP_PROC_BIND, common on clusters) every CPU of the process is
+# still there for --threads (libgomp binds the first thread before main; nlgran's re-exec kept
+# only that thread's CPU, and --threads allowed 1).
+cpus=$(nproc)
+for env in OMP_PROC_BIND=true OMP_PROC_BIND=close OMP_PROC_BIND=spread "OMP_PROC_BIND=true OMP_WAIT_POLICY=passive"; do
+  range=$(env $env "$nlgran" run --help | grep -o -- "--threads INT:INT in \[1 - [0-9]*\]")
+  if [[ "$range" == *"[1 - $cpus]" ]]; then echo "ok   $env: $range"; else echo "FAIL $env: '$range' with $cpus CPUs"; fail=1; fi
+done
 check unknown_command "unknown command 'frobnicate'" frobnicate
 check fit_not_hdf5 "not an HDF5 file" fit-local "$data/misspelt.toml" "$data/broken.toml"
 check predict_model "unknown model 'frob' (allowed: local, ngf, ngf-dynamic, scaling, gradient)" \
