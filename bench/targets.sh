@@ -26,6 +26,10 @@ echo "== 0. the cores: bench PS 3.6k on one thread pinned to each CPU (unequal C
 for cpu in $(usable_cpus); do
   echo "   CPU $cpu: $(taskset -c "$cpu" "$bench" --height 60 --threads 1 --steps 3000 --repeats 3 | tail -1 | sed -E 's/.*median ([0-9.e+]+) particle-steps.*/\1/') particle-steps/s"
 done
+# how long a cache line takes from one core to the other and back: the threads pay it at every
+# wait between phases and for every grain across their row split (a VM's moves from minute to minute)
+latency=$build/bench/bench_core_latency
+echo "   $("$latency" 2>&1)"
 
 echo "== 1. per core against LAMMPS (target >= 4)"
 bash "$here/lammps/speed_ratio.sh" "$bench" 5000 | tee "$work/ratio.txt"
@@ -35,16 +39,24 @@ while read -r line; do
 done < <(grep "ratio" "$work/ratio.txt")
 
 echo "== 2./3. cost per grain-step at 1.04e6 grains against 3.6k, engine memory (one thread)"
-small=$("$bench" --height 60 --threads 1 --steps 5000 --repeats 5 | tail -1)
-# warm-up past the second list build (~900 steps), which sorts the grains by cell: before it the
-# 289 tiles are copies of one cell, in memory order, and their pairs repeat one pattern
-big=$("$bench" --height 60 --tiles 17 --threads 1 --steps 300 --repeats 3 --warmup-steps 1200 | tail -1)
-echo "   $small"
-echo "   $big"
+# 3.6k, 1.04e6, 3.6k, 1.04e6, 3.6k: each 1.04e6 run against the mean of the 3.6k runs either side
+# (a VM's speed drifts by 10-30% over minutes; run 8 of docs/performance.md measured 1.29x once
+# and 1.12-1.14x in such an alternation an hour later)
 rate() { echo "$1" | sed -E 's/.*median ([0-9.e+]+) particle-steps.*/\1/'; }
 bytes() { echo "$1" | sed -E 's/.*MB \(([0-9]+) bytes\/grain.*/\1/'; }
-cost=$(/usr/bin/python3 -c "print(f'{$(rate "$small") / $(rate "$big"):.2f}')")
-echo "   cost per grain-step at 1.04e6 / at 3.6k: $cost (target <= 1.2) -> $(verdict "$cost" 1.2 le)"
+small_run() { "$bench" --height 60 --threads 1 --steps 5000 --repeats 5 | tail -1; }
+# warm-up past the second list build (~900 steps), which sorts the grains by cell: before it the
+# 289 tiles are copies of one cell, in memory order, and their pairs repeat one pattern
+big_run() { "$bench" --height 60 --tiles 17 --threads 1 --steps 300 --repeats 3 --warmup-steps 1200 | tail -1; }
+s1=$(small_run); b1=$(big_run); s2=$(small_run); b2=$(big_run); s3=$(small_run)
+for line in "$s1" "$b1" "$s2" "$b2" "$s3"; do echo "   $line"; done
+big=$b2
+cost=$(/usr/bin/python3 -c "
+import statistics
+s1, b1, s2, b2, s3 = $(rate "$s1"), $(rate "$b1"), $(rate "$s2"), $(rate "$b2"), $(rate "$s3")
+c = [(s1 + s2) / 2 / b1, (s2 + s3) / 2 / b2]
+print(f'{max(c):.2f} (the two: {c[0]:.2f}, {c[1]:.2f})')")
+echo "   cost per grain-step at 1.04e6 / at 3.6k, the larger of the two: $cost (target <= 1.2) -> $(verdict "${cost%% *}" 1.2 le)"
 echo "   engine memory at 1.04e6 grains: $(bytes "$big") B per grain (target <= 400) -> $(verdict "$(bytes "$big")" 400 le)"
 
 echo "== 4. MSD recording at 100 origins (57.8k grains, a 100 t_i measurement)"
@@ -56,11 +68,16 @@ echo "   $m B per grain (target <= 400) -> $(verdict "$m" 400 le)"
 echo "== 5. two threads on whole runs (wall time of nlgran run, median of $repeats)"
 "$nlgran" scene --template PS > "$work/ps.toml"  # its defaults: stiffness 1000, seed 1
 whole_run() {  # whole_run LABEL TARGET SCENE [--set ...]
-  /usr/bin/python3 - "$nlgran" "$work/w.h5" "$repeats" "$@" <<'PY'
-import statistics, subprocess, sys, time, h5py
-nlgran, out, repeats, label, target, args = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4], float(sys.argv[5]), sys.argv[6:]
+  /usr/bin/python3 - "$nlgran" "$work/w.h5" "$repeats" "$latency" "$@" <<'PY'
+import re, statistics, subprocess, sys, time, h5py
+nlgran, out, repeats, latency = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4]
+label, target, args = sys.argv[5], float(sys.argv[6]), sys.argv[7:]
 t = {1: [], 2: []}
+trips = []
 for _ in range(repeats):
+    # the round trip between the cores just before each pair (what the second thread pays)
+    m = re.search(r"median ([0-9]+) ns", subprocess.run([latency, "--repeats", "3"], capture_output=True, text=True).stdout)
+    trips.append(m.group(1) if m else "?")
     for th in (1, 2):
         t0 = time.monotonic()
         subprocess.run([nlgran, "run", *args, "-o", out, "--threads", str(th), "-q"], check=True, stderr=subprocess.DEVNULL)
@@ -69,6 +86,8 @@ a, b = statistics.median(t[1]), statistics.median(t[2])
 grains = h5py.File(out, "r")["run"].attrs["grains"]
 print(f"   {label:34s} {grains:5d} grains: 1 thread {a:6.1f} s, 2 threads {b:6.1f} s: {a / b:.2f}x "
       f"(target >= {target:g}) -> {'met' if a / b >= target else 'NOT met'}")
+print(f"   {'':34s} each pair: " + ", ".join(f"{x:.2f}x" for x in (p / q for p, q in zip(t[1], t[2]))) +
+      "; round trip between the cores before each: " + ", ".join(trips) + " ns")
 PY
 }
 whole_run "PS H = L = 60, I = 0.01, 200 t_i" 1.85 "$work/ps.toml" --set box.height=60 --set box.length=60 \
