@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # Every speed and memory target of the DEM and the continuum side, measured in one command, each
 # with the number reached and whether it is met (docs/performance.md has the last results):
-#   bash bench/targets.sh [BUILD_DIR] [REPEATS]      (19 minutes on this 2-core VM, idle; LAMMPS needed)
-#  0. the bench on one thread pinned to each CPU (a VM's CPUs can differ by 25% for minutes)
+#   bash bench/targets.sh [BUILD_DIR] [REPEATS]      (21 minutes on this 2-core VM, idle; LAMMPS needed)
+#  0. the bench on one thread pinned to each CPU (a VM's CPUs can differ by 25% for minutes), and
+#     the round trip of a cache line between the first two (bench_core_latency)
 #  1. nlgran per core against LAMMPS at 3.6k and 57.8k grains (bench/lammps/speed_ratio.sh): >= 4x
 #  2. the cost per grain-step at 1.04e6 grains (17 x 17 tiles of a compacted 3.6k cell) within 20% of 3.6k
+#     (two 1.04e6 runs between three 3.6k runs: the larger ratio)
 #  3. engine memory <= 400 B per grain (peak resident memory of the bench at 1.04e6 grains)
 #  4. MSD recording <= 400 B per grain at 100 origins (bench_msd at 57.8k grains)
 #  5. two threads on whole runs (the command's wall time, medians of REPEATS): PS of 3.6k grains over
