@@ -182,9 +182,10 @@ void FlowMeasurement::finish(RunData& data, const StripGrid& mean_grid, std::opt
   data.diffusivity_window = {{"t_min", estimate ? bulk_fit.t_min : nan}, {"t_max", estimate ? bulk_fit.t_max : nan}};
   if (!estimate) {
     std::ostringstream o;
-    o << "the bulk MSD has no diffusive window within its trusted lags (to " << std::setprecision(3)
-      << bulk_fit.trusted_until << " t_i, a tenth of the measurement, a strain of "
-      << bulk_fit.trusted_until * bulk_criteria.shear_rate << "): no diffusivity; run longer";
+    o << "the bulk MSD has no diffusive window" << (bulk_fit.diffusive ? " with a positive fit" : "")
+      << " within its trusted lags (to " << std::setprecision(3) << bulk_fit.trusted_until
+      << " t_i, a tenth of the measurement, a strain of " << bulk_fit.trusted_until * bulk_criteria.shear_rate
+      << "): no diffusivity; run longer";
     warnings.push_back(o.str());
   }
 }

@@ -136,20 +136,16 @@ TEST_CASE("a short run produces every profile with error bars and counts", "[pla
   CHECK(data.bulk.at("mu").err > 0);
   CHECK(data.stats.grains > 100);
   CHECK(data.msd.t.size() > 10);
-  // the bulk diffusivity: NaN (its value, error and fit window) exactly when the run warns that
-  // the bulk MSD has no diffusive window (its trusted lags end at a tenth of 10 t_i, a strain of
-  // 0.05 at I = 0.05: too short for one), never 0
+  // the bulk diffusivity: NaN (its value, error and fit window), never 0, and a warning, when the
+  // bulk MSD has no diffusive window: here its trusted lags end at a tenth of the 10 t_i, a strain
+  // of 0.05 at I = 0.05, short of the fit's least strain of 0.1
   bool warned = false;
   for (const auto& w : data.warnings) warned = warned || w.find("bulk MSD has no diffusive window") != std::string::npos;
-  const auto& D = data.bulk.at("diffusivity");
-  CHECK(std::isnan(D.value) == warned);
-  CHECK(std::isnan(data.diffusivity_window.at("t_min")) == warned);
-  if (warned) {
-    CHECK(std::isnan(D.err));
-  } else {
-    CHECK(D.value > 0);
-    CHECK(data.diffusivity_window.at("t_min") < data.diffusivity_window.at("t_max"));
-  }
+  CHECK(warned);
+  CHECK(std::isnan(data.bulk.at("diffusivity").value));
+  CHECK(std::isnan(data.bulk.at("diffusivity").err));
+  CHECK(std::isnan(data.diffusivity_window.at("t_min")));
+  CHECK(std::isnan(data.diffusivity_window.at("t_max")));
   // the time base: the compaction (at least 10 windows of about 1 t_i) stepped at four times the
   // run's dt, then the warm-up and the measurement at the run's dt; the series' times end at the
   // run's end and are spaced by whole run steps
