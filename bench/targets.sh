@@ -54,7 +54,6 @@ s1=$(small_run); b1=$(big_run); s2=$(small_run); b2=$(big_run); s3=$(small_run)
 for line in "$s1" "$b1" "$s2" "$b2" "$s3"; do echo "   $line"; done
 big=$b2
 cost=$(/usr/bin/python3 -c "
-import statistics
 s1, b1, s2, b2, s3 = $(rate "$s1"), $(rate "$b1"), $(rate "$s2"), $(rate "$b2"), $(rate "$s3")
 c = [(s1 + s2) / 2 / b1, (s2 + s3) / 2 / b2]
 print(f'{max(c):.2f} (the two: {c[0]:.2f}, {c[1]:.2f})')")

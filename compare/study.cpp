@@ -720,8 +720,9 @@ StudyResult analyse_study(const std::vector<StudyRun>& runs, const StudyOptions&
 }
 
 namespace {
-// mean and error of one value over seeds
+// mean and error of one value over the seeds that have it (NaN for none)
 ScalarWithError over_seeds(const std::vector<double>& v, const std::vector<double>& e) {
+  if (v.empty()) return {kNaN, kNaN};
   const double n = double(v.size());
   double m = 0, ee = 0;
   for (double x : v) m += x;
@@ -756,7 +757,7 @@ RunData merge_seeds(const std::vector<const RunData*>& seeds) {
         e.push_back(k < it->second.err.size() ? it->second.err[k] : kNaN);
         count += k < it->second.count.size() ? it->second.count[k] : 0;
       }
-      const ScalarWithError m = v.empty() ? ScalarWithError{kNaN, kNaN} : over_seeds(v, e);
+      const ScalarWithError m = over_seeds(v, e);
       col.value[k] = m.value, col.err[k] = m.err, col.count[k] = count;
     }
   }
@@ -784,7 +785,7 @@ RunData merge_seeds(const std::vector<const RunData*>& seeds) {
     for (const RunData* r : seeds)
       if (r->bulk.count(name) && std::isfinite(r->bulk.at(name).value))  // as the profiles: seeds without one skipped
         v.push_back(r->bulk.at(name).value), e.push_back(r->bulk.at(name).err);
-    b = v.empty() ? ScalarWithError{kNaN, kNaN} : over_seeds(v, e);
+    b = over_seeds(v, e);
   }
   out.stats.wall_seconds = 0;
   for (const RunData* r : seeds) {

@@ -33,7 +33,7 @@ template <class T>
 struct StaggeredAllocator {
   using value_type = T;
   static constexpr std::size_t kLine = 64, kLarge = 64 * 1024;
-  static constexpr std::size_t kPad = 64 * kLine + kLine;  ///< the largest offset (63 lines), the line in front, the rounding
+  static constexpr std::size_t kPad = 63 * kLine + 2 * kLine;  ///< the largest offset (63 lines), the line in front, the rounding
 
   StaggeredAllocator() noexcept = default;
   template <class U>

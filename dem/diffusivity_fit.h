@@ -50,6 +50,10 @@ struct DiffusivityFit {
   std::vector<double> alpha, alpha_err;  ///< local exponent per lag and its error (NaN where undefined)
   double trusted_until = 0;              ///< last trusted lag (t_i)
   double onset_time = std::numeric_limits<double>::quiet_NaN();
+
+  /// A diffusivity to report: a diffusive window and a positive fit (otherwise NaN is reported,
+  /// not the fallback fit over the last lags: a strip caged in a wall's roughness gave D < 0).
+  bool estimated() const { return diffusive && value > 0; }
 };
 
 /// Local exponent of a curve on log-spaced t (NaN where undefined).

@@ -117,9 +117,7 @@ void FlowMeasurement::finish(RunData& data, const StripGrid& mean_grid, std::opt
     const DiffusivityFit fit = fit_diffusivity(data.msd.t, curve, groups, c);
     // samples per lag: the first lag's, which every origin serves (the longest lags have fewer)
     const std::int64_t count = lags ? data.msd.count[std::size_t(s) * lags] : 0;
-    // No diffusive window (or a fit that is not positive): no estimate, NaN, rather than a number
-    // that looks like one (the strip next to a wall, caged in its roughness, gave D < 0).
-    const bool estimate = fit.diffusive && fit.value > 0;
+    const bool estimate = fit.estimated();  // else NaN, rather than a number that looks like one
     const double nan = std::numeric_limits<double>::quiet_NaN();
     diff.value.push_back(estimate ? fit.value : nan), diff.err.push_back(estimate ? fit.err : nan);
     diff.count.push_back(count);
@@ -172,9 +170,8 @@ void FlowMeasurement::finish(RunData& data, const StripGrid& mean_grid, std::opt
   bulk_criteria.shear_rate = std::fabs(data.bulk["shear_rate"].value);
   bulk_criteria.caging_alpha = plan_.caging_alpha;
   const DiffusivityFit bulk_fit = fit_diffusivity(data.msd.t, data.msd.bulk_value, bulk_groups, bulk_criteria);
-  // as for the strips: no diffusive window (or a fit that is not positive), no estimate: NaN for
-  // the value, its error and the window (the fallback fit over the last lags is no diffusivity)
-  const bool estimate = bulk_fit.diffusive && bulk_fit.value > 0;
+  // as for the strips, NaN where there is no estimate: the value, its error and the window
+  const bool estimate = bulk_fit.estimated();
   const double nan = std::numeric_limits<double>::quiet_NaN();
   data.bulk["diffusivity"] = estimate ? ScalarWithError{bulk_fit.value, bulk_fit.err} : ScalarWithError{nan, nan};
   data.bulk["alpha_min"] = {bulk_fit.alpha_min, bulk_fit.alpha_min_err};
