@@ -30,6 +30,7 @@ import signal
 import subprocess
 import sys
 import tempfile
+import time
 import zlib
 
 import h5py
@@ -294,16 +295,19 @@ def checkpoint_cases(scene_text):
     stopped = os.path.join(work, "ck.h5")
     p = subprocess.Popen([args.nlgran, "run", scene, "-o", stopped, "--quiet", "--threads", "1"],
                          stderr=subprocess.DEVNULL)
-    # stop once a checkpoint exists (the compaction is over)
-    import time
-    t0 = time.time()
-    while not os.path.exists(stopped + ".checkpoint") and time.time() - t0 < 60:
-        time.sleep(0.05)
-    time.sleep(0.3)
-    p.send_signal(signal.SIGINT)
-    p.wait()
-    with open(stopped + ".checkpoint", "rb") as f:
-        good = f.read()
+    # the last checkpoint the run writes before it ends (and deletes it): written by rename, so a
+    # file that opens is whole. (A fixed 0.3 s sleep after the first checkpoint, then SIGINT, raced
+    # the end of the run, 0.56 s on a fast core.)
+    good = None
+    while p.poll() is None:
+        try:
+            with open(stopped + ".checkpoint", "rb") as f:
+                good = f.read()
+        except FileNotFoundError:
+            pass
+        time.sleep(0.005)
+    if p.returncode != 0 or good is None:
+        sys.exit(f"FAIL checkpoint: the run (exit {p.returncode}) wrote no checkpoint before its end")
     with h5py.File(full, "r") as f:
         reference = {k: f["profiles"][k][()] for k in f["profiles"]}
     results = []
@@ -348,8 +352,8 @@ try:
             for r in results:
                 record(*r)
     ck_scene = bases["ps-H20-I0.05.toml"].replace("duration = 2.0", "duration = 150.0") + \
-        "\n[run]\ncheckpoint_every = 0.2\n" if "[run]" not in bases["ps-H20-I0.05.toml"] else \
-        bases["ps-H20-I0.05.toml"].replace("duration = 2.0", "duration = 150.0\ncheckpoint_every = 0.2")
+        "\n[run]\ncheckpoint_every = 0.1\n" if "[run]" not in bases["ps-H20-I0.05.toml"] else \
+        bases["ps-H20-I0.05.toml"].replace("duration = 2.0", "duration = 150.0\ncheckpoint_every = 0.1")
     for r in checkpoint_cases(ck_scene):
         record(*r)
 finally:
