@@ -130,8 +130,10 @@ void FlowMeasurement::finish(RunData& data, const StripGrid& mean_grid, std::opt
     trusted.value.push_back(fit.trusted_until), trusted.err.push_back(0), trusted.count.push_back(count);
     std::copy(fit.alpha.begin(), fit.alpha.end(), data.msd.alpha.begin() + std::ptrdiff_t(std::size_t(s) * lags));
     std::copy(fit.alpha_err.begin(), fit.alpha_err.end(), data.msd.alpha_err.begin() + std::ptrdiff_t(std::size_t(s) * lags));
-    t_min.value.push_back(fit.t_min), t_min.err.push_back(0), t_min.count.push_back(fit.lags_used);
-    t_max.value.push_back(fit.t_max), t_max.err.push_back(0), t_max.count.push_back(fit.lags_used);
+    // the window of the reported fit: NaN (and no lags) where none is reported, as for the bulk
+    const int lags_fitted = estimate ? fit.lags_used : 0;
+    t_min.value.push_back(estimate ? fit.t_min : nan), t_min.err.push_back(0), t_min.count.push_back(lags_fitted);
+    t_max.value.push_back(estimate ? fit.t_max : nan), t_max.err.push_back(0), t_max.count.push_back(lags_fitted);
   }
   data.profiles.columns["diffusivity"] = diff;
   data.profiles.columns["diffusive"] = diffusive;

@@ -86,13 +86,15 @@ void StripProfiles::add_sample(int block, double t, const StripGrid& grid, const
       s.m += m, s.mvx += m * vx, s.mvy += m * vy;
       s.mvxvx += m * vx * vx, s.mvxvy += m * vx * vy, s.mvyvy += m * vy * vy;
     }
-    // area pieces
+    // area pieces: the disk's area below each strip line it crosses, differenced (a disk inside
+    // one strip adds pi a^2 there; the pieces of a disk add up to pi a^2)
     const int k_lo = grid.raw_index(yi - a), k_hi = grid.raw_index(yi + a);
+    double below = 0;  // the disk's area below strip kk
     for (int kk = k_lo; kk <= k_hi; ++kk) {
+      const double up_to = kk < k_hi ? disk_area_below(grid.y0 + (kk + 1) * w, yi, a) : units::pi * a * a;
       const int kw = grid.fold(kk);
-      if (kw < 0) continue;
-      const double lo = grid.y0 + kk * w, hi = lo + w;
-      at(block, kw).area += disk_area_below(hi, yi, a) - disk_area_below(lo, yi, a);
+      if (kw >= 0) at(block, kw).area += up_to - below;
+      below = up_to;
     }
   }
 

@@ -146,6 +146,20 @@ TEST_CASE("a short run produces every profile with error bars and counts", "[pla
   CHECK(std::isnan(data.bulk.at("diffusivity").err));
   CHECK(std::isnan(data.diffusivity_window.at("t_min")));
   CHECK(std::isnan(data.diffusivity_window.at("t_max")));
+  // and the strips alike: a strip without a diffusivity has no fit window (it stored the fallback
+  // fit's window over the last lags)
+  const auto& strip_d = data.profiles.columns.at("diffusivity");
+  for (const char* name : {"diffusivity_t_min", "diffusivity_t_max"}) {
+    const auto& window = data.profiles.columns.at(name);
+    for (std::size_t k = 0; k < strip_d.value.size(); ++k) {
+      INFO(name << ", strip " << k);
+      CHECK(std::isnan(window.value[k]) == std::isnan(strip_d.value[k]));
+      CHECK((window.count[k] == 0) == std::isnan(strip_d.value[k]));
+    }
+  }
+  int strips_without = 0;
+  for (double d : strip_d.value) strips_without += std::isnan(d);
+  CHECK(strips_without > 0);  // the strips' trusted lags end at the same strain
   // the time base: the compaction (at least 10 windows of about 1 t_i) stepped at four times the
   // run's dt, then the warm-up and the measurement at the run's dt; the series' times end at the
   // run's end and are spaced by whole run steps

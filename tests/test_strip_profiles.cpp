@@ -135,3 +135,40 @@ TEST_CASE("caged grains rattling fast about slowly creeping sites resolve the cr
     }
   }
 }
+
+TEST_CASE("the packing fraction of a strip is the area of the disk pieces inside it") {
+  // One sample of a lattice of disks (diameter 0.9, spacing 1) on strips of width 0.7, so that a
+  // disk lies in two or three strips; each strip's phi against the area of the pieces summed
+  // numerically (the chord length 2 sqrt(a^2 - (y - yc)^2) integrated by the midpoint rule).
+  Lattice lat(20, 20, 0.37);
+  const StripGrid grid{0.0, 0.7, 29, false};
+  const auto table = measure(lat, grid, 1, [&](double, std::size_t i, double& x, double& y, double& vx) {
+    x = lat.x0[i], y = lat.y0[i], vx = 0;
+  });
+  const auto& phi = table.columns.at("phi").value;
+  REQUIRE(phi.size() == 29);
+  const double a = 0.45;
+  const int pieces = 20000;
+  for (int k = 0; k < 29; ++k) {
+    double area = 0;
+    for (double yc : lat.y0) {
+      const double lo = std::max(k * 0.7, yc - a), hi = std::min((k + 1) * 0.7, yc + a);
+      if (hi <= lo) continue;
+      const double h = (hi - lo) / pieces;
+      for (int p = 0; p < pieces; ++p) {
+        const double u = lo + (p + 0.5) * h - yc;
+        area += 2 * std::sqrt(std::max(0.0, a * a - u * u)) * h;
+      }
+    }
+    INFO("strip " << k);
+    CHECK(phi[std::size_t(k)] == Approx(area / (kLength * 0.7)).epsilon(1e-6));
+  }
+  SECTION("across the periodic boundary: rows on the strip lines, every strip alike") {
+    Lattice rows(20, 20, 0.0);  // row 0 lies half below y = 0: its lower halves count in strip 19
+    const StripGrid ring{0.0, 1.0, 20, true};
+    const auto t = measure(rows, ring, 1, [&](double, std::size_t i, double& x, double& y, double& vx) {
+      x = rows.x0[i], y = rows.y0[i], vx = 0;
+    });
+    for (double p : t.columns.at("phi").value) CHECK(p == Approx(M_PI * a * a).epsilon(1e-12));
+  }
+}
