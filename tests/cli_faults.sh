@@ -111,7 +111,9 @@ out=$work/cmp
 refused compare_no_err "missing dataset /profiles/mu_err" compare "$work/no_err.h5" -o "$out"
 
 # --- damaged checkpoints: CRC-32 over the whole state, every index checked
-sed 's/^duration = .*/duration = 400.0/; s/^warmup = .*/warmup = 2.0/' "$data/ps_resume.toml" >"$work/long.toml"
+# (stopped about 0.8 s in: 4000 t_i keep it running well past that on a fast core, where 400 t_i took
+# 1.5 s; the damaged copies are all refused, none runs on)
+sed 's/^duration = .*/duration = 4000.0/; s/^warmup = .*/warmup = 2.0/' "$data/ps_resume.toml" >"$work/long.toml"
 "$nlgran" run "$work/long.toml" -o "$work/long.h5" --quiet --threads 1 2>/dev/null &
 pid=$!
 for _ in $(seq 100); do [[ -s $work/long.h5.checkpoint ]] && break; sleep 0.1; done
