@@ -11,8 +11,14 @@
 // EPYC of family 25 (Zen 3: 32 KiB 8-way L1), the plane-shear bench on one thread: 291k grains
 // 7.7e6 particle-steps/s with page-aligned arrays, 1.5e7 with staggered ones; 1.04e6 grains 7.75e6
 // -> 1.14e7 (docs/performance.md, "Arrays that share a cache set").
-// Small allocations are passed to the heap as they are (aligned to 64 bytes). Stateless: any two
-// instances are equal, so vectors swap, move and copy as with std::allocator.
+// Small allocations are passed to the heap as they are (aligned to 64 bytes).
+// Every allocation has a guard of 4 KiB before and after it, which no loop touches. The hardware
+// prefetcher runs ahead of a streaming loop past the end of its array (within the 4 KiB page),
+// and the heap packs small arrays back to back: a thread streaming to the end of its grains in
+// one array pulled the first lines of the next array, another thread's grains, into its cache
+// while that thread wrote them. Measured (900 grains, two threads, AMD EPYC of family 26): the
+// first thread's drift of its own grains took as long as one thread's drift of all of them.
+// Stateless: any two instances are equal, so vectors swap, move and copy as with std::allocator.
 #include <cstddef>
 #include <cstdint>
 #include <new>
@@ -32,8 +38,9 @@ inline std::size_t next_stagger() {
 template <class T>
 struct StaggeredAllocator {
   using value_type = T;
-  static constexpr std::size_t kLine = 64, kLarge = 64 * 1024;
-  static constexpr std::size_t kPad = 63 * kLine + 2 * kLine;  ///< the largest offset (63 lines), the line in front, the rounding
+  static constexpr std::size_t kLine = 64, kLarge = 64 * 1024, kGuard = 4096;
+  /// the guards, the largest offset (63 lines), the line in front, the rounding
+  static constexpr std::size_t kPad = 2 * kGuard + 63 * kLine + 2 * kLine;
 
   StaggeredAllocator() noexcept = default;
   template <class U>
@@ -43,9 +50,9 @@ struct StaggeredAllocator {
     if (n > (SIZE_MAX - kPad) / sizeof(T)) throw std::bad_array_new_length();
     const std::size_t bytes = n * sizeof(T);
     const std::size_t offset = bytes >= kLarge ? detail::next_stagger() * kLine : 0;
-    // one line in front for the raw pointer, then the offset, aligned to a line
-    char* raw = static_cast<char*>(::operator new(bytes + offset + 2 * kLine));  // <= bytes + kPad
-    const std::uintptr_t start = (reinterpret_cast<std::uintptr_t>(raw) + kLine) / kLine * kLine + offset;
+    // the guard page, one line for the raw pointer, the offset, aligned to a line; the guard after
+    char* raw = static_cast<char*>(::operator new(bytes + offset + 2 * kLine + 2 * kGuard));  // <= bytes + kPad
+    const std::uintptr_t start = (reinterpret_cast<std::uintptr_t>(raw) + kGuard + kLine) / kLine * kLine + offset;
     char* p = reinterpret_cast<char*>(start);
     reinterpret_cast<char**>(p)[-1] = raw;
     return reinterpret_cast<T*>(p);

@@ -200,6 +200,23 @@ class Engine {
   /// The grains thread t owns: those of its list rows.
   std::pair<std::size_t, std::size_t> own(int t) const { return {row_bounds_[std::size_t(t)], row_bounds_[std::size_t(t) + 1]}; }
 
+  /// f(i) for the grains [lo, hi) of a pass of thread t: thread 0 of a team goes backwards, the
+  /// others forwards, so that no thread streams toward the grains of the thread after it. The
+  /// hardware prefetcher runs ahead of a streaming loop, past its last grain: thread 0's pulled
+  /// the first lines of thread 1's grains into its cache while thread 1 was writing them, and
+  /// thread 1 then waited for every line it wrote (the allocator's guard pages keep the streams
+  /// out of the neighbouring arrays). For loops whose results do not depend on the order, but
+  /// for the half kick's kinetic sum: on a team of threads its last bits differ from a forward
+  /// sum's (one thread runs forwards, as before).
+  template <class F>
+  void for_own(int t, std::size_t lo, std::size_t hi, F&& f) const {
+    if (t == 0 && threads_ > 1) {
+      for (std::size_t i = hi; i-- > lo;) f(i);
+    } else {
+      for (std::size_t i = lo; i < hi; ++i) f(i);
+    }
+  }
+
   /// A range of grains [lo, hi).
   struct Span {
     std::size_t lo, hi;
@@ -292,7 +309,7 @@ class Engine {
     const double half = 0.5 * dt, rate = streaming_rate(), centre = 0.5 * box.height;
     Grains& g = grains;
     double m2 = 0;
-    for (std::size_t i = lo; i < hi; ++i) {
+    for_own(t, lo, hi, [&](std::size_t i) {
       g.vx[i] += half * g.fx[i] * g.inv_mass[i];
       g.vy[i] += half * g.fy[i] * g.inv_mass[i];
       g.omega[i] += half * g.torque[i] * g.inv_inertia[i];
@@ -305,7 +322,7 @@ class Engine {
       displacement_x_[i] += ddx;
       displacement_y_[i] += ddy;
       m2 = std::max(m2, displacement_x_[i] * displacement_x_[i] + displacement_y_[i] * displacement_y_[i]);
-    }
+    });
     max_d2_[std::size_t(t)] = m2;
   }
 
@@ -320,10 +337,16 @@ class Engine {
       const std::size_t e = std::size_t(t - 1) * 3;
       buf.fx = extra_[e].data(), buf.fy = extra_[e + 1].data(), buf.torque = extra_[e + 2].data();
     }
-    for (const Span& r : reach_[std::size_t(t)]) {
-      std::fill(buf.fx + r.lo, buf.fx + r.hi, 0.0);
-      std::fill(buf.fy + r.lo, buf.fy + r.hi, 0.0);
-      std::fill(buf.torque + r.lo, buf.torque + r.hi, 0.0);
+    const std::vector<Span>& reach = reach_[std::size_t(t)];
+    if (t == 0 && threads_ > 1) {  // backwards, as for_own
+      for (auto r = reach.rbegin(); r != reach.rend(); ++r)
+        for (std::size_t i = r->hi; i-- > r->lo;) buf.fx[i] = buf.fy[i] = buf.torque[i] = 0;
+    } else {
+      for (const Span& r : reach) {
+        std::fill(buf.fx + r.lo, buf.fx + r.hi, 0.0);
+        std::fill(buf.fy + r.lo, buf.fy + r.hi, 0.0);
+        std::fill(buf.torque + r.lo, buf.torque + r.hi, 0.0);
+      }
     }
     buf.reset_sums();
     const bool timed = !force_kernel && buf.kernel.timing();
@@ -348,7 +371,7 @@ class Engine {
     Grains& g = grains;
     std::size_t from = lo;  // zero what thread 0 does not reach
     auto zero = [&](std::size_t a, std::size_t b) {
-      for (std::size_t i = a; i < b; ++i) g.fx[i] = g.fy[i] = g.torque[i] = 0;
+      for_own(t, a, b, [&](std::size_t i) { g.fx[i] = g.fy[i] = g.torque[i] = 0; });
     };
     for (const Span& r : reach_[0]) {
       if (r.lo >= hi) break;
@@ -367,7 +390,7 @@ class Engine {
     }
     const std::size_t hi_mobile = std::min(hi, mobile());
     if constexpr (BodyForce::enabled)
-      for (std::size_t i = lo; i < hi_mobile; ++i) body_force.add(g.mass[i], g.fx[i], g.fy[i]);
+      for_own(t, lo, hi_mobile, [&](std::size_t i) { body_force.add(g.mass[i], g.fx[i], g.fy[i]); });
     if (!kick) {
       kinetic_[std::size_t(t)] = 0;
       return;
@@ -379,11 +402,11 @@ class Engine {
       g.vy[i] += half * g.fy[i] * g.inv_mass[i];
       g.omega[i] += half * g.torque[i] * g.inv_inertia[i];
     };
-    for (std::size_t i = lo; i < hi_mobile; ++i) {
+    for (std::size_t i = std::max(lo, hi_mobile); i < hi; ++i) half_kick(i);  // walls: their velocity stays
+    for_own(t, lo, hi_mobile, [&](std::size_t i) {
       half_kick(i);
       k += g.mass[i] * g.vy[i] * g.vy[i];
-    }
-    for (std::size_t i = std::max(lo, hi_mobile); i < hi; ++i) half_kick(i);  // walls: their velocity stays
+    });
     kinetic_[std::size_t(t)] = k;
   }
 

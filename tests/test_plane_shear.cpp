@@ -187,7 +187,8 @@ TEST_CASE("a short run produces every profile with error bars and counts", "[pla
   }
 }
 
-TEST_CASE("large per-grain arrays start in different cache sets of a page, line aligned; small ones line aligned",
+TEST_CASE("large per-grain arrays start in different cache sets of a page, line aligned; small ones line aligned; "
+          "each 4 KiB from any other",
           "[engine][allocator]") {
   using nlgran::dem::GrainArray;
   // 16 arrays of 32k doubles (256 KiB: glibc would mmap each one at the same offset in a page)
@@ -213,4 +214,15 @@ TEST_CASE("large per-grain arrays start in different cache sets of a page, line 
   GrainArray<std::uint8_t> small(100, 7);
   CHECK(reinterpret_cast<std::uintptr_t>(small.data()) % 64 == 0);
   CHECK(small[99] == 7);
+  // the arrays of 900 grains (7 KiB, which the heap packs back to back): no array's data within
+  // 4 KiB of another's, so that a prefetcher running past the end of one stays out of the next
+  std::vector<GrainArray<double>> grains_arrays;
+  for (int k = 0; k < 20; ++k) grains_arrays.emplace_back(900, 0.0);
+  for (const auto& a : grains_arrays)
+    for (const auto& b : grains_arrays) {
+      if (&a == &b) continue;
+      const auto a0 = reinterpret_cast<std::uintptr_t>(a.data()), a1 = a0 + a.size() * sizeof(double);
+      const auto b0 = reinterpret_cast<std::uintptr_t>(b.data());
+      CHECK((b0 >= a1 + 4096 || b0 + b.size() * sizeof(double) + 4096 <= a0));
+    }
 }
