@@ -19,7 +19,10 @@ add_executable(nlgran_tests
   test_gradient_model.cpp
   test_study.cpp)
 target_link_libraries(nlgran_tests PRIVATE nlgran_dem nlgran_compare nlgran_continuum nlgran_core Catch2::Catch2)
-catch_discover_tests(nlgran_tests)
+# Each test case becomes a CTest test run by its name. A name holding ';' became several tests
+# (a CMake list), each matching no test case and passing: five test cases went unrun that way.
+# A test that runs no test case now fails.
+catch_discover_tests(nlgran_tests PROPERTIES FAIL_REGULAR_EXPRESSION "No test cases matched")
 
 # The command line: bad input gives one line, a non-zero exit and no output file.
 add_test(NAME cli_refusals COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_refusals.sh $<TARGET_FILE:nlgran>

@@ -53,7 +53,7 @@ TEST_CASE("a head-on collision of unequal grains returns the restitution", "[con
     }
 }
 
-TEST_CASE("the Hertz restitution is the same at every impact velocity; the linear one too", "[contact][hertz]") {
+TEST_CASE("the Hertz restitution is the same at every impact velocity, and the linear one too", "[contact][hertz]") {
   // the Tsuji dashpot keeps the collision self-similar: e at 2v = 0.02 and 2v = 2 within 1e-3
   for (const char* law : kLaws) {
     INFO(law);
@@ -62,7 +62,7 @@ TEST_CASE("the Hertz restitution is the same at every impact velocity; the linea
   }
 }
 
-TEST_CASE("a Hertz contact lasts longer at a slower impact, as v^(-1/5); a linear one does not", "[contact][hertz]") {
+TEST_CASE("a Hertz contact lasts longer at a slower impact, as v^(-1/5), and a linear one does not", "[contact][hertz]") {
   const double slow = 0.005, fast = 0.5;  // half the approach speed
   const double hertz = collide("hertz", 0.5, 0.002, slow).duration / collide("hertz", 0.5, 0.002, fast).duration;
   const double linear = collide("linear", 0.5, 0.002, slow).duration / collide("linear", 0.5, 0.002, fast).duration;

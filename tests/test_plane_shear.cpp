@@ -187,7 +187,7 @@ TEST_CASE("a short run produces every profile with error bars and counts", "[pla
   }
 }
 
-TEST_CASE("large per-grain arrays start in different cache sets of a page, line aligned; small ones line aligned; "
+TEST_CASE("large per-grain arrays start in different cache sets of a page, line aligned, small ones line aligned, "
           "each 4 KiB from any other",
           "[engine][allocator]") {
   using nlgran::dem::GrainArray;

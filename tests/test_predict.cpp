@@ -235,7 +235,7 @@ TEST_CASE("on an inclined plane the non-local models stop below a height set by 
   for (double I : local.inertial_number) CHECK(I == Approx(I_loc).epsilon(1e-9));
 }
 
-TEST_CASE("a model's run time is the median of warm repeats; the first call's is kept", "[continuum][predict]") {
+TEST_CASE("a model's run time is the median of warm repeats, and the first call's is kept", "[continuum][predict]") {
   // A scripted prediction: the first call reports 1 ms, the repeats 0.1, 0.2, 0.3, 0.1, ... ms.
   int calls = 0;
   auto scripted = [&](double first, double repeat_unit) {

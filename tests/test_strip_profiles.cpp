@@ -79,7 +79,7 @@ TEST_CASE("the transport shear rate across the Lees-Edwards boundary adds the im
   for (double gd : table.columns.at("shear_rate").value) CHECK(gd == Approx(rate).epsilon(1e-9));
 }
 
-TEST_CASE("a rigid plug whose speed follows its height shows no shear; the grain-weighted profile does") {
+TEST_CASE("a rigid plug whose speed follows its height shows no shear, but the grain-weighted profile does") {
   // The plug's rows are 0.87 apart (a denser direction of the packing) and the plug moves up and
   // down by 0.3 as its speed goes up and down: rows enter and leave the strips in step with the
   // speed, so the grain-weighted mean velocity differs from strip to strip.
