@@ -50,7 +50,7 @@ struct StaggeredAllocator {
     if (n > (SIZE_MAX - kPad) / sizeof(T)) throw std::bad_array_new_length();
     const std::size_t bytes = n * sizeof(T);
     const std::size_t offset = bytes >= kLarge ? detail::next_stagger() * kLine : 0;
-    // the guard page, one line for the raw pointer, the offset, aligned to a line; the guard after
+    // the guard, one line for the raw pointer, the offset, aligned to a line; the guard after
     char* raw = static_cast<char*>(::operator new(bytes + offset + 2 * kLine + 2 * kGuard));  // <= bytes + kPad
     const std::uintptr_t start = (reinterpret_cast<std::uintptr_t>(raw) + kGuard + kLine) / kLine * kLine + offset;
     char* p = reinterpret_cast<char*>(start);

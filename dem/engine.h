@@ -200,14 +200,13 @@ class Engine {
   /// The grains thread t owns: those of its list rows.
   std::pair<std::size_t, std::size_t> own(int t) const { return {row_bounds_[std::size_t(t)], row_bounds_[std::size_t(t) + 1]}; }
 
-  /// f(i) for the grains [lo, hi) of a pass of thread t: thread 0 of a team goes backwards, the
-  /// others forwards, so that no thread streams toward the grains of the thread after it. The
-  /// hardware prefetcher runs ahead of a streaming loop, past its last grain: thread 0's pulled
-  /// the first lines of thread 1's grains into its cache while thread 1 was writing them, and
-  /// thread 1 then waited for every line it wrote (the allocator's guard pages keep the streams
-  /// out of the neighbouring arrays). For loops whose results do not depend on the order, but
-  /// for the half kick's kinetic sum: on a team of threads its last bits differ from a forward
-  /// sum's (one thread runs forwards, as before).
+  /// f(i) for i in [lo, hi), a pass of thread t over grains: thread 0 of a team backwards, every
+  /// other thread forwards, so that no thread streams toward the next thread's grains. The
+  /// hardware prefetcher runs ahead of a stream past its last grain; thread 0's, running forwards,
+  /// pulled thread 1's first lines into its cache while thread 1 wrote them (the allocator's
+  /// guards keep streams out of the neighbouring arrays). For passes whose results do not depend
+  /// on the order, and the half kick's kinetic sum, whose last bits on a team differ from a
+  /// forward sum's (one thread runs forwards, as before).
   template <class F>
   void for_own(int t, std::size_t lo, std::size_t hi, F&& f) const {
     if (t == 0 && threads_ > 1) {
@@ -337,17 +336,8 @@ class Engine {
       const std::size_t e = std::size_t(t - 1) * 3;
       buf.fx = extra_[e].data(), buf.fy = extra_[e + 1].data(), buf.torque = extra_[e + 2].data();
     }
-    const std::vector<Span>& reach = reach_[std::size_t(t)];
-    if (t == 0 && threads_ > 1) {  // backwards, as for_own
-      for (auto r = reach.rbegin(); r != reach.rend(); ++r)
-        for (std::size_t i = r->hi; i-- > r->lo;) buf.fx[i] = buf.fy[i] = buf.torque[i] = 0;
-    } else {
-      for (const Span& r : reach) {
-        std::fill(buf.fx + r.lo, buf.fx + r.hi, 0.0);
-        std::fill(buf.fy + r.lo, buf.fy + r.hi, 0.0);
-        std::fill(buf.torque + r.lo, buf.torque + r.hi, 0.0);
-      }
-    }
+    for (const Span& r : reach_[std::size_t(t)])
+      for_own(t, r.lo, r.hi, [&](std::size_t i) { buf.fx[i] = buf.fy[i] = buf.torque[i] = 0; });
     buf.reset_sums();
     const bool timed = !force_kernel && buf.kernel.timing();
     const ForceKernel kernel = force_kernel ? *force_kernel : buf.kernel.next();
