@@ -3,7 +3,8 @@
 # with the number reached and whether it is met (docs/performance.md has the last results):
 #   bash bench/targets.sh [BUILD_DIR] [REPEATS]      (21 minutes on this 2-core VM, idle; LAMMPS needed)
 #  0. the bench on one thread pinned to each CPU (a VM's CPUs can differ by 25% for minutes), and
-#     the round trip of a cache line between the first two (bench_core_latency)
+#     the round trip of a cache line between the first two (bench_core_latency), and what an empty
+#     step's synchronisation costs two threads (bench_team_sync)
 #  1. nlgran per core against LAMMPS at 3.6k and 57.8k grains (bench/lammps/speed_ratio.sh): >= 4x
 #  2. the cost per grain-step at 1.04e6 grains (17 x 17 tiles of a compacted 3.6k cell) within 20% of 3.6k
 #     (two 1.04e6 runs between three 3.6k runs: the larger ratio)
@@ -32,6 +33,7 @@ done
 # wait between phases and for every grain across their row split (a VM's moves from minute to minute)
 latency=$build/bench/bench_core_latency
 echo "   $("$latency" 2>&1)"
+echo "   $("$build/bench/bench_team_sync" 2>&1)"
 
 echo "== 1. per core against LAMMPS (target >= 4)"
 bash "$here/lammps/speed_ratio.sh" "$bench" 5000 | tee "$work/ratio.txt"
