@@ -1,10 +1,14 @@
-// What a step's synchronisation costs two threads, without the work: the engine opens one OpenMP
-// region per step and passes two phases between its threads with spin waits (dem/team_progress.h:
-// after the drift every thread waits for the other, before the reduction the second waits for the
-// first). This times that empty step, and the same step on a persistent thread of our own that
-// spins on a ticket between steps instead of libgomp's region start and end: the most a team of
-// our own could save per step (docs/performance.md, "Threads").
-//   bench_team_sync [--steps N] [--repeats R]
+// What a step's synchronisation costs two threads, and what the grains on the boundary between
+// them add: the engine opens one OpenMP region per step and passes three phases between its
+// threads with spin waits (dem/team_progress.h: after the drift every thread waits for the other,
+// before the reduction the second waits for the first). This times that step without the work,
+// once in one OpenMP region per step as the engine does, once on a persistent thread of our own
+// that spins on a ticket between steps: the most a team of our own could save per step. With
+// --boundary-grains G it moves what G grains of thread 1 that thread 0's rows reach cost the
+// engine: thread 1 writes 7 values of each in its drift (x, y, vx, vy, the end velocities, omega),
+// thread 0 reads them in its force pass and adds 3 (fx, fy, torque) into thread 1's arrays, which
+// thread 1 reads and zeroes in its reduction (docs/performance.md, "Threads").
+//   bench_team_sync [--steps N] [--repeats R] [--boundary-grains G]
 // Prints, for each, the median over the repeats of the wall time per step. The own-thread team
 // runs first, before libgomp starts its threads (with OMP_WAIT_POLICY=active, set here as nlgran
 // sets it, an idle libgomp thread spins and would take a core from ours).
@@ -13,6 +17,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -40,29 +45,51 @@ long number(const char* text, const char* option, long lo, long hi) {
 
 using nlgran::dem::TeamProgress;
 
-/// The engine's three phases with their waits (Engine::run_phases, empty phases), thread t.
-void phases(TeamProgress& p, std::uint64_t base, int t) {
-  p.done(t, base, 1);  // drift
+/// Thread 1's grains that thread 0's rows reach: 7 arrays it writes in its drift, 3 force arrays
+/// thread 0 adds to (each in its own allocation, as the engine's arrays).
+struct Boundary {
+  explicit Boundary(long grains) : state(7, std::vector<double>(std::size_t(grains), 1.0)), force(3, std::vector<double>(std::size_t(grains), 0.0)) {}
+  std::vector<std::vector<double>> state, force;
+  double sink = 0;  ///< what thread 1 read of the forces (kept, so that the passes stay)
+};
+
+/// The engine's three phases with their waits (Engine::run_phases), thread t, step s.
+void phases(TeamProgress& p, std::uint64_t base, int t, Boundary& b, long s) {
+  if (t == 1)  // drift
+    for (auto& a : b.state)
+      for (double& v : a) v += 1e-9 * double(s);
+  p.done(t, base, 1);
   p.wait(1 - t, base, 1);
-  p.done(t, base, 2);  // forces
-  if (t == 1) p.wait(0, base, 2);
-  p.done(t, base, 3);  // reduction
+  if (t == 0) {  // forces
+    for (std::size_t i = 0; i < b.force[0].size(); ++i) {
+      double f = 0;
+      for (const auto& a : b.state) f += a[i];
+      for (auto& a : b.force) a[i] += f;
+    }
+  }
+  p.done(t, base, 2);
+  if (t == 1) {  // reduction
+    p.wait(0, base, 2);
+    for (auto& a : b.force)
+      for (double& v : a) b.sink += v, v = 0;
+  }
+  p.done(t, base, 3);
 }
 
 /// ns per step: one OpenMP region of two threads per step.
-double openmp_steps(long n) {
+double openmp_steps(long n, Boundary& b) {
   TeamProgress p(2);
   const auto t0 = std::chrono::steady_clock::now();
   for (long s = 0; s < n; ++s) {
     const std::uint64_t base = p.begin();
 #pragma omp parallel num_threads(2)
-    phases(p, base, omp_get_thread_num());
+    phases(p, base, omp_get_thread_num(), b, s);
   }
   return std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / double(n);
 }
 
 /// ns per step: a thread of our own spins on a ticket per step; the caller waits for its end.
-double own_thread_steps(long n) {
+double own_thread_steps(long n, Boundary& b) {
   TeamProgress p(2);
   alignas(64) std::atomic<std::int64_t> ticket{-1};
   alignas(64) std::atomic<std::int64_t> finished{-1};
@@ -70,14 +97,14 @@ double own_thread_steps(long n) {
     for (long s = 0; s < n; ++s) {
       while (ticket.load(std::memory_order_acquire) < s) {
       }
-      phases(p, std::uint64_t(3 * s), 1);
+      phases(p, std::uint64_t(3 * s), 1, b, s);
       finished.store(s, std::memory_order_release);
     }
   });
   const auto t0 = std::chrono::steady_clock::now();
   for (long s = 0; s < n; ++s) {
     ticket.store(s, std::memory_order_release);
-    phases(p, std::uint64_t(3 * s), 0);
+    phases(p, std::uint64_t(3 * s), 0, b, s);
     while (finished.load(std::memory_order_acquire) < s) {
     }
   }
@@ -95,24 +122,28 @@ double median(std::vector<double> v) {
 
 int main(int argc, char** argv) {
   nlgran::apps::ensure_active_openmp_wait(argv);
-  long n = 200000, repeats = 5;
+  long n = 200000, repeats = 5, grains = 0;
   for (int k = 1; k < argc; ++k) {
     const std::string arg = argv[k];
-    if (k + 1 >= argc) bad(arg + ": needs a value (options: --steps N --repeats R)");
+    if (k + 1 >= argc) bad(arg + ": needs a value (options: --steps N --repeats R --boundary-grains G)");
     if (arg == "--steps") {
       n = number(argv[++k], "--steps", 1000, 100000000);
     } else if (arg == "--repeats") {
       repeats = number(argv[++k], "--repeats", 1, 1000);
+    } else if (arg == "--boundary-grains") {
+      grains = number(argv[++k], "--boundary-grains", 0, 1000000);
     } else {
-      bad("unknown option " + arg + " (options: --steps N --repeats R)");
+      bad("unknown option " + arg + " (options: --steps N --repeats R --boundary-grains G)");
     }
   }
   if (std::thread::hardware_concurrency() < 2) bad("this machine has one CPU: no second thread to wait for");
   std::vector<double> own, omp;
-  for (long r = 0; r < repeats; ++r) own.push_back(own_thread_steps(n));
-  for (long r = 0; r < repeats; ++r) omp.push_back(openmp_steps(n));
-  std::printf("empty step of two threads, median of %ld x %ld steps: OpenMP region %.0f ns (%.0f-%.0f), own thread %.0f ns (%.0f-%.0f)\n",
-              repeats, n, median(omp), *std::min_element(omp.begin(), omp.end()), *std::max_element(omp.begin(), omp.end()),
+  Boundary b(grains);
+  for (long r = 0; r < repeats; ++r) own.push_back(own_thread_steps(n, b));
+  for (long r = 0; r < repeats; ++r) omp.push_back(openmp_steps(n, b));
+  if (!std::isfinite(b.sink)) bad("the boundary's sums are not finite");
+  std::printf("a step of two threads without work, %ld boundary grains, median of %ld x %ld steps: OpenMP region %.0f ns (%.0f-%.0f), own thread %.0f ns (%.0f-%.0f)\n",
+              grains, repeats, n, median(omp), *std::min_element(omp.begin(), omp.end()), *std::max_element(omp.begin(), omp.end()),
               median(own), *std::min_element(own.begin(), own.end()), *std::max_element(own.begin(), own.end()));
   return 0;
 }
