@@ -20,26 +20,17 @@
 #include <thread>
 #include <vector>
 
+#include "bench/bench_options.h"
+
 namespace {
 
-[[noreturn]] void bad(const std::string& what) {
-  std::fprintf(stderr, "bench_core_latency: %s\n", what.c_str());
-  std::exit(2);
-}
+[[noreturn]] void bad(const std::string& what) { nlgran::bench::bad("bench_core_latency", what); }
 
 bool pin(int cpu) {
   cpu_set_t s;
   CPU_ZERO(&s);
   CPU_SET(cpu, &s);
   return pthread_setaffinity_np(pthread_self(), sizeof s, &s) == 0;
-}
-
-long number(const char* text, const char* option, long lo, long hi) {
-  char* end = nullptr;
-  const long v = std::strtol(text, &end, 10);
-  if (end == text || *end != '\0' || v < lo || v > hi)
-    bad(std::string(option) + ": '" + text + "' is not an integer in " + std::to_string(lo) + ".." + std::to_string(hi));
-  return v;
 }
 
 alignas(64) std::atomic<long> ball{0};
@@ -79,24 +70,18 @@ int main(int argc, char** argv) {
     if (CPU_ISSET(c, &mask)) cpus.push_back(c);
   long n = 200000, repeats = 5;
   int a = -1, b = -1;
-  for (int k = 1; k < argc; ++k) {
-    const std::string arg = argv[k];
-    if (k + 1 >= argc) bad(arg + ": needs a value (options: --cpus A,B --round-trips N --repeats R)");
-    if (arg == "--round-trips") {
-      n = number(argv[++k], "--round-trips", 1000, 100000000);
-    } else if (arg == "--repeats") {
-      repeats = number(argv[++k], "--repeats", 1, 1000);
-    } else if (arg == "--cpus") {
-      const std::string v = argv[++k];
-      const auto comma = v.find(',');
-      if (comma == std::string::npos) bad("--cpus: '" + v + "' is not two CPUs A,B");
-      a = int(number(v.substr(0, comma).c_str(), "--cpus", 0, CPU_SETSIZE - 1));
-      b = int(number(v.substr(comma + 1).c_str(), "--cpus", 0, CPU_SETSIZE - 1));
-      if (a == b) bad("--cpus: two different CPUs, not " + v);
-    } else {
-      bad("unknown option " + arg + " (options: --cpus A,B --round-trips N --repeats R)");
-    }
-  }
+  nlgran::bench::parse_options("bench_core_latency", argc, argv,
+                               {{"--round-trips", &n, 1000, 100000000}, {"--repeats", &repeats, 1, 1000}},
+                               "--cpus A,B --round-trips N --repeats R", [&](const std::string& name, const char* value) {
+                                 if (name != "--cpus") return false;
+                                 const std::string v = value;
+                                 const auto comma = v.find(',');
+                                 if (comma == std::string::npos) bad("--cpus: '" + v + "' is not two CPUs A,B");
+                                 a = int(nlgran::bench::number("bench_core_latency", v.substr(0, comma).c_str(), "--cpus", 0, CPU_SETSIZE - 1));
+                                 b = int(nlgran::bench::number("bench_core_latency", v.substr(comma + 1).c_str(), "--cpus", 0, CPU_SETSIZE - 1));
+                                 if (a == b) bad("--cpus: two different CPUs, not " + v);
+                                 return true;
+                               });
   if (a < 0) {
     if (cpus.size() < 2) bad("this process may run on one CPU only: no round trip between two");
     a = cpus[0], b = cpus[1];

@@ -26,22 +26,12 @@
 #include <vector>
 
 #include "apps/openmp_wait_policy.h"
+#include "bench/bench_options.h"
 #include "dem/team_progress.h"
 
 namespace {
 
-[[noreturn]] void bad(const std::string& what) {
-  std::fprintf(stderr, "bench_team_sync: %s\n", what.c_str());
-  std::exit(2);
-}
-
-long number(const char* text, const char* option, long lo, long hi) {
-  char* end = nullptr;
-  const long v = std::strtol(text, &end, 10);
-  if (end == text || *end != '\0' || v < lo || v > hi)
-    bad(std::string(option) + ": '" + text + "' is not an integer in " + std::to_string(lo) + ".." + std::to_string(hi));
-  return v;
-}
+[[noreturn]] void bad(const std::string& what) { nlgran::bench::bad("bench_team_sync", what); }
 
 using nlgran::dem::TeamProgress;
 
@@ -123,19 +113,10 @@ double median(std::vector<double> v) {
 int main(int argc, char** argv) {
   nlgran::apps::ensure_active_openmp_wait(argv);
   long n = 200000, repeats = 5, grains = 0;
-  for (int k = 1; k < argc; ++k) {
-    const std::string arg = argv[k];
-    if (k + 1 >= argc) bad(arg + ": needs a value (options: --steps N --repeats R --boundary-grains G)");
-    if (arg == "--steps") {
-      n = number(argv[++k], "--steps", 1000, 100000000);
-    } else if (arg == "--repeats") {
-      repeats = number(argv[++k], "--repeats", 1, 1000);
-    } else if (arg == "--boundary-grains") {
-      grains = number(argv[++k], "--boundary-grains", 0, 1000000);
-    } else {
-      bad("unknown option " + arg + " (options: --steps N --repeats R --boundary-grains G)");
-    }
-  }
+  nlgran::bench::parse_options("bench_team_sync", argc, argv,
+                               {{"--steps", &n, 1000, 100000000}, {"--repeats", &repeats, 1, 1000},
+                                {"--boundary-grains", &grains, 0, 1000000}},
+                               "--steps N --repeats R --boundary-grains G");
   if (std::thread::hardware_concurrency() < 2) bad("this machine has one CPU: no second thread to wait for");
   std::vector<double> own, omp;
   Boundary b(grains);
