@@ -24,7 +24,8 @@
 
 namespace {
 
-[[noreturn]] void bad(const std::string& what) { nlgran::bench::bad("bench_core_latency", what); }
+constexpr const char* kProgram = "bench_core_latency";
+[[noreturn]] void bad(const std::string& what) { nlgran::bench::bad(kProgram, what); }
 
 bool pin(int cpu) {
   cpu_set_t s;
@@ -70,15 +71,15 @@ int main(int argc, char** argv) {
     if (CPU_ISSET(c, &mask)) cpus.push_back(c);
   long n = 200000, repeats = 5;
   int a = -1, b = -1;
-  nlgran::bench::parse_options("bench_core_latency", argc, argv,
+  nlgran::bench::parse_options(kProgram, argc, argv,
                                {{"--round-trips", &n, 1000, 100000000}, {"--repeats", &repeats, 1, 1000}},
                                "--cpus A,B --round-trips N --repeats R", [&](const std::string& name, const char* value) {
                                  if (name != "--cpus") return false;
                                  const std::string v = value;
                                  const auto comma = v.find(',');
                                  if (comma == std::string::npos) bad("--cpus: '" + v + "' is not two CPUs A,B");
-                                 a = int(nlgran::bench::number("bench_core_latency", v.substr(0, comma).c_str(), "--cpus", 0, CPU_SETSIZE - 1));
-                                 b = int(nlgran::bench::number("bench_core_latency", v.substr(comma + 1).c_str(), "--cpus", 0, CPU_SETSIZE - 1));
+                                 a = int(nlgran::bench::number(kProgram, v.substr(0, comma).c_str(), "--cpus", 0, CPU_SETSIZE - 1));
+                                 b = int(nlgran::bench::number(kProgram, v.substr(comma + 1).c_str(), "--cpus", 0, CPU_SETSIZE - 1));
                                  if (a == b) bad("--cpus: two different CPUs, not " + v);
                                  return true;
                                });

@@ -13,6 +13,7 @@
 // runs first, before libgomp starts its threads (with OMP_WAIT_POLICY=active, set here as nlgran
 // sets it, an idle libgomp thread spins and would take a core from ours).
 #include <omp.h>
+#include <sched.h>
 
 #include <algorithm>
 #include <atomic>
@@ -31,7 +32,8 @@
 
 namespace {
 
-[[noreturn]] void bad(const std::string& what) { nlgran::bench::bad("bench_team_sync", what); }
+constexpr const char* kProgram = "bench_team_sync";
+[[noreturn]] void bad(const std::string& what) { nlgran::bench::bad(kProgram, what); }
 
 using nlgran::dem::TeamProgress;
 
@@ -69,12 +71,20 @@ void phases(TeamProgress& p, std::uint64_t base, int t, Boundary& b, long s) {
 /// ns per step: one OpenMP region of two threads per step.
 double openmp_steps(long n, Boundary& b) {
   TeamProgress p(2);
+  bool team_of_two = true;
   const auto t0 = std::chrono::steady_clock::now();
-  for (long s = 0; s < n; ++s) {
+  for (long s = 0; s < n && team_of_two; ++s) {
     const std::uint64_t base = p.begin();
 #pragma omp parallel num_threads(2)
-    phases(p, base, omp_get_thread_num(), b, s);
+    {
+      if (omp_get_num_threads() == 2) {
+        phases(p, base, omp_get_thread_num(), b, s);
+      } else {
+        team_of_two = false;  // alone, a thread would wait for the other for ever
+      }
+    }
   }
+  if (!team_of_two) bad("OpenMP gave a team of one thread (OMP_THREAD_LIMIT, OMP_DYNAMIC?): nothing to time");
   return std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / double(n);
 }
 
@@ -113,11 +123,13 @@ double median(std::vector<double> v) {
 int main(int argc, char** argv) {
   nlgran::apps::ensure_active_openmp_wait(argv);
   long n = 200000, repeats = 5, grains = 0;
-  nlgran::bench::parse_options("bench_team_sync", argc, argv,
+  nlgran::bench::parse_options(kProgram, argc, argv,
                                {{"--steps", &n, 1000, 100000000}, {"--repeats", &repeats, 1, 1000},
                                 {"--boundary-grains", &grains, 0, 1000000}},
                                "--steps N --repeats R --boundary-grains G");
-  if (std::thread::hardware_concurrency() < 2) bad("this machine has one CPU: no second thread to wait for");
+  cpu_set_t mask;  // two threads spinning on one CPU would take time slices, not round trips
+  if (sched_getaffinity(0, sizeof mask, &mask) != 0 || CPU_COUNT(&mask) < 2)
+    bad("this process may run on one CPU only: no second thread to wait for");
   std::vector<double> own, omp;
   Boundary b(grains);
   for (long r = 0; r < repeats; ++r) own.push_back(own_thread_steps(n, b));
