@@ -6,8 +6,8 @@
 // xi is a scalar along t, which the contact rotates with n, and is symmetric under exchange of i
 // and j. Units: stiffness in P_w, forces in P_w d, lengths in d.
 #include <cmath>
-#include <cstdint>
-#include <cstring>
+
+#include "dem/arithmetic.h"
 
 namespace nlgran::dem {
 
@@ -15,20 +15,6 @@ struct ContactForce {
   double normal;      ///< along n, >= 0
   double tangential;  ///< along t
 };
-
-/// a if `c`, else b, by a bit mask: no branch. For tests whose outcome follows no pattern a
-/// branch predictor can learn (whether a listed pair touches, whether a contact slides):
-/// compilers turn `c ? a : b` into a branch when one side is costly or the result is stored.
-inline double select_by_mask(bool c, double a, double b) {
-  const std::uint64_t mask = std::uint64_t(0) - std::uint64_t(c);
-  std::uint64_t ua, ub;
-  std::memcpy(&ua, &a, sizeof ua);
-  std::memcpy(&ub, &b, sizeof ub);
-  const std::uint64_t r = (ua & mask) | (ub & ~mask);
-  double out;
-  std::memcpy(&out, &r, sizeof out);
-  return out;
-}
 
 /// The tangential spring with the Coulomb cap that both laws use: the history grows by v_t dt,
 /// f_t = -k xi, |f_t| <= cap; while sliding the history is rescaled to the cap (xi = -f_t / k).

@@ -303,25 +303,57 @@ class Engine {
     vx_end_ = grains.vx, vy_end_ = grains.vy;
   }
 
-  void kick_drift_part(int t, double y_scale) {
+  // The first half kick and the drift of a thread's grains, vectorised (omp simd: the arrays
+  // through restrict pointers, the boundary's wrap by selects; +4% a step at 3.6k and 57.8k grains:
+  // docs/performance.md). Compiled without contraction, with every multiply-add written out
+  // (mul_add) where GCC had contracted the scalar loop of before: the same roundings, so the
+  // same trajectories bit for bit (the golden runs), whatever the vectoriser does.
+  __attribute__((optimize("fp-contract=off"))) void kick_drift_part(int t, double y_scale) {
     const auto [lo, hi] = own(t);
-    const double half = 0.5 * dt, rate = streaming_rate(), centre = 0.5 * box.height;
+    const double half = 0.5 * dt, h = dt, rate = streaming_rate(), centre = 0.5 * box.height;
     Grains& g = grains;
+    double* __restrict x = g.x.data();
+    double* __restrict y = g.y.data();
+    double* __restrict vx = g.vx.data();
+    double* __restrict vy = g.vy.data();
+    double* __restrict omega = g.omega.data();
+    const double* __restrict fx = g.fx.data();
+    const double* __restrict fy = g.fy.data();
+    const double* __restrict torque = g.torque.data();
+    const double* __restrict inv_mass = g.inv_mass.data();
+    const double* __restrict inv_inertia = g.inv_inertia.data();
+    std::int32_t* __restrict image_y = g.image_y.data();
+    double* __restrict vx_end = vx_end_.data();
+    double* __restrict vy_end = vy_end_.data();
+    double* __restrict moved_x = displacement_x_.data();
+    double* __restrict moved_y = displacement_y_.data();
+    const Boundary b = box;
+    // grain i; returns its squared displacement since the list build
+    auto drift = [&](std::size_t i) {
+      const double ux = mul_add(half * fx[i], inv_mass[i], vx[i]), uy = mul_add(half * fy[i], inv_mass[i], vy[i]);
+      omega[i] = mul_add(half * torque[i], inv_inertia[i], omega[i]);
+      const double ex = moved_x[i] + mul_add(-rate, y[i] - centre, ux) * h, ey = moved_y[i] + uy * h;
+      double xi = mul_add(ux, h, x[i]), yi = mul_add(uy, h, y[i]) * y_scale, wx = ux;
+      image_y[i] += b.wrap(xi, yi, wx);
+      x[i] = xi, y[i] = yi, vx[i] = wx, vy[i] = uy;
+      vx_end[i] = mul_add(half * fx[i], inv_mass[i], wx);
+      vy_end[i] = mul_add(half * fy[i], inv_mass[i], uy);
+      moved_x[i] = ex, moved_y[i] = ey;
+      return mul_add(ex, ex, ey * ey);
+    };
     double m2 = 0;
-    for_own(t, lo, hi, [&](std::size_t i) {
-      g.vx[i] += half * g.fx[i] * g.inv_mass[i];
-      g.vy[i] += half * g.fy[i] * g.inv_mass[i];
-      g.omega[i] += half * g.torque[i] * g.inv_inertia[i];
-      const double ddx = (g.vx[i] - rate * (g.y[i] - centre)) * dt, ddy = g.vy[i] * dt;
-      g.x[i] += g.vx[i] * dt;
-      g.y[i] = (g.y[i] + g.vy[i] * dt) * y_scale;
-      g.image_y[i] += box.wrap(g.x[i], g.y[i], g.vx[i]);
-      vx_end_[i] = g.vx[i] + half * g.fx[i] * g.inv_mass[i];
-      vy_end_[i] = g.vy[i] + half * g.fy[i] * g.inv_mass[i];
-      displacement_x_[i] += ddx;
-      displacement_y_[i] += ddy;
-      m2 = std::max(m2, displacement_x_[i] * displacement_x_[i] + displacement_y_[i] * displacement_y_[i]);
-    });
+    if (t == 0 && threads_ > 1) {  // thread 0 of a team backwards, away from thread 1's grains (for_own)
+      const std::size_t n = hi - lo;
+      for (std::size_t q = 0; q < n; ++q) {
+        const double d2 = drift(hi - 1 - q);
+        m2 = m2 < d2 ? d2 : m2;
+      }
+    } else {
+      for (std::size_t i = lo; i < hi; ++i) {
+        const double d2 = drift(i);
+        m2 = m2 < d2 ? d2 : m2;
+      }
+    }
     max_d2_[std::size_t(t)] = m2;
   }
 

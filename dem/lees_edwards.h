@@ -8,6 +8,7 @@
 // back in the box) and images() (what the neighbour search needs).
 #include <cmath>
 
+#include "dem/arithmetic.h"
 #include "dem/neighbor_list.h"
 
 namespace nlgran::dem {
@@ -34,20 +35,15 @@ struct LeesEdwardsBox {
 
   /// Put a grain back into [0, L) x [0, H); returns the change of its y image count.
   inline int wrap(double& x, double& y, double& vx) const {
-    int crossed = 0;
-    if (y >= height) {
-      y -= height;
-      x -= offset;
-      vx -= shear_velocity;
-      crossed = 1;
-    } else if (y < 0) {
-      y += height;
-      x += offset;
-      vx += shear_velocity;
-      crossed = -1;
-    }
-    if (x >= length || x < 0) x -= length * std::floor(x / length);
-    return crossed;
+    // selects, not branches, so that the drift's loop vectorises (Engine::kick_drift_part)
+    const bool up = y >= height, down = y < 0, crosses = up | down;
+    const double s = up ? -1.0 : 1.0;  // the products below are exact
+    y = crosses ? y + s * height : y;
+    x = crosses ? x + s * offset : x;
+    vx = crosses ? vx + s * shear_velocity : vx;
+    const double back = mul_add(-length, std::floor(x / length), x);
+    x = (x >= length) | (x < 0) ? back : x;
+    return int(up) - int(down);
   }
 
   /// Advance the image shift by one time step.

@@ -6,6 +6,7 @@
 // displacements against (PSG: the mean shear v_w / H; PF: none).
 #include <cmath>
 
+#include "dem/arithmetic.h"
 #include "dem/neighbor_list.h"
 
 namespace nlgran::dem {
@@ -19,7 +20,8 @@ struct PeriodicXBox {
 
   /// Put a grain back into [0, L) in x; y is open: returns 0 (no periodic crossing in y).
   inline int wrap(double& x, double&, double&) const {
-    if (x >= length || x < 0) x -= length * std::floor(x / length);
+    const double back = mul_add(-length, std::floor(x / length), x);  // a select: the drift vectorises
+    x = (x >= length) | (x < 0) ? back : x;
     return 0;
   }
 
