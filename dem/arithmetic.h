@@ -1,6 +1,6 @@
 #pragma once
-// Two arithmetic helpers of the hot loops: a select without a branch, and a multiply-add that
-// rounds the same however the compiler vectorises the loop around it.
+// Two arithmetic helpers of the hot loops: a select without a branch, and a multiply-add whose
+// rounding the code states rather than the compiler's contraction.
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -22,10 +22,10 @@ inline double select_by_mask(bool c, double a, double b) {
 }
 
 /// a b + c: one fused operation (one rounding) where the CPU has FMA and the build targets it
-/// (-march=native), the product rounded first where it does not, as GCC contracts a b + c in
-/// either case. For code compiled without contraction (the engine's drift: Engine::kick_drift_part),
-/// which writes out each multiply-add the contracting scalar loop made, so that its vectorised
-/// loop rounds as that one did.
+/// (-march=native), the product rounded first where it does not: what GCC makes of a b + c when
+/// it contracts. For code compiled without contraction (Engine::kick_drift_part) that writes out
+/// each multiply-add GCC had contracted in an earlier form of the code, so that its results stay
+/// those of that form whichever products the compiler would fuse now.
 inline double mul_add(double a, double b, double c) {
 #ifdef __FMA__
   return std::fma(a, b, c);

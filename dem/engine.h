@@ -303,11 +303,11 @@ class Engine {
     vx_end_ = grains.vx, vy_end_ = grains.vy;
   }
 
-  // The first half kick and the drift of a thread's grains, vectorised (omp simd: the arrays
-  // through restrict pointers, the boundary's wrap by selects; +4% a step at 3.6k and 57.8k grains:
-  // docs/performance.md). Compiled without contraction, with every multiply-add written out
-  // (mul_add) where GCC had contracted the scalar loop of before: the same roundings, so the
-  // same trajectories bit for bit (the golden runs), whatever the vectoriser does.
+  // The first half kick and the drift of a thread's grains. The arrays are read through restrict
+  // pointers and the boundary's wrap selects instead of branching: +4.5-5% a step at 3.6k grains
+  // (docs/performance.md). Compiled without contraction, every multiply-add written out (mul_add)
+  // where GCC had contracted the loop of before, which read through the vectors: the same
+  // roundings, the same trajectories bit for bit (the golden runs), whatever the compiler fuses.
   __attribute__((optimize("fp-contract=off"))) void kick_drift_part(int t, double y_scale) {
     const auto [lo, hi] = own(t);
     const double half = 0.5 * dt, h = dt, rate = streaming_rate(), centre = 0.5 * box.height;
@@ -342,18 +342,10 @@ class Engine {
       return mul_add(ex, ex, ey * ey);
     };
     double m2 = 0;
-    if (t == 0 && threads_ > 1) {  // thread 0 of a team backwards, away from thread 1's grains (for_own)
-      const std::size_t n = hi - lo;
-      for (std::size_t q = 0; q < n; ++q) {
-        const double d2 = drift(hi - 1 - q);
-        m2 = m2 < d2 ? d2 : m2;
-      }
-    } else {
-      for (std::size_t i = lo; i < hi; ++i) {
-        const double d2 = drift(i);
-        m2 = m2 < d2 ? d2 : m2;
-      }
-    }
+    for_own(t, lo, hi, [&](std::size_t i) {
+      const double d2 = drift(i);
+      m2 = m2 < d2 ? d2 : m2;
+    });
     max_d2_[std::size_t(t)] = m2;
   }
 
