@@ -2,8 +2,10 @@
 // its tangential history while one of its grains crosses.
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <cmath>
 
+#include "dem/periodic_x_box.h"
 #include "engine_fixture.h"
 
 using nlgran::GrainParams;
@@ -24,6 +26,47 @@ TEST_CASE("minimum image across the sheared boundary shifts position and velocit
   CHECK(x == Approx(1.0));
   CHECK(y == Approx(0.05));
   CHECK(vx == Approx(-0.2));
+}
+
+TEST_CASE("the wraps put a grain back into the cell either way and leave one inside untouched", "[lees-edwards]") {
+  const nlgran::dem::LeesEdwardsBox box{20, 10, 3.0, 0.7};
+  {  // out through the bottom: enters at the top, shifted forward by the offset, and past x = L
+    double x = 18.5, y = -0.25, vx = 0.1;
+    CHECK(box.wrap(x, y, vx) == -1);
+    CHECK(x == Approx(18.5 + 3.0 - 20));
+    CHECK(y == Approx(9.75));
+    CHECK(vx == Approx(0.8));
+  }
+  {  // out through the top and below x = 0 after the shift back
+    double x = 1.0, y = 10.0, vx = 0.0;
+    CHECK(box.wrap(x, y, vx) == 1);
+    CHECK(x == Approx(1.0 - 3.0 + 20));
+    CHECK(y == Approx(0.0).margin(1e-15));
+    CHECK(vx == Approx(-0.7));
+  }
+  {  // inside, and on the lower edges: not a bit changes (y = 0 and x = 0 are in the cell)
+    for (const auto& p : {std::array<double, 3>{7.25, 3.5, -0.3}, std::array<double, 3>{0.0, 0.0, 0.2},
+                          std::array<double, 3>{std::nextafter(20.0, 0.0), std::nextafter(10.0, 0.0), 0.0}}) {
+      double x = p[0], y = p[1], vx = p[2];
+      CHECK(box.wrap(x, y, vx) == 0);
+      CHECK(x == p[0]);
+      CHECK(y == p[1]);
+      CHECK(vx == p[2]);
+    }
+  }
+  {  // x only, either side, for the walled flows' box (y open)
+    const nlgran::dem::PeriodicXBox walls{20, 10, 0.5};
+    double x = -0.5, y = -3.0, vx = 1.0;
+    CHECK(walls.wrap(x, y, vx) == 0);
+    CHECK(x == Approx(19.5));
+    CHECK(y == -3.0);
+    x = 41.0;
+    walls.wrap(x, y, vx);
+    CHECK(x == Approx(1.0));
+    x = 19.75;
+    walls.wrap(x, y, vx);
+    CHECK(x == 19.75);
+  }
 }
 
 TEST_CASE("a contact keeps its history while a grain crosses the Lees-Edwards boundary",
