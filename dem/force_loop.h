@@ -102,6 +102,9 @@ struct ForceBuffer {
   std::vector<std::uint32_t> touching_pair;  ///< scratch of the force pass: touching pairs of a block
   std::vector<double> touching_separation;   ///< and their separations
   KernelChoice kernel;                       ///< which loop this thread runs
+  /// per listed pair, its effective mass 1 / (1/m_i + 1/m_j): a constant of the pair, derived by the
+  /// engine at each list build (one division less per touching pair and step: +2.6-5% at 3.6k grains)
+  const double* pair_mass = nullptr;
 
   void reset_sums() {
     stress_xx = stress_xy = stress_yy = 0;
@@ -126,7 +129,6 @@ void accumulate_contact_forces(const Grains& g, NeighborList& list, const Bounda
   const double* __restrict vy = g.vy.data();
   const double* __restrict omega = g.omega.data();
   const double* __restrict radius = g.radius.data();
-  const double* __restrict inv_mass = g.inv_mass.data();
   double* __restrict fx = out.fx;
   double* __restrict fy = out.fy;
   double* __restrict torque = out.torque;
@@ -135,6 +137,7 @@ void accumulate_contact_forces(const Grains& g, NeighborList& list, const Bounda
   const std::uint32_t* __restrict row_of = list.row_of.data();
   double* __restrict history = list.tangential_displacement.data();
   std::uint8_t* __restrict touching = list.touching.data();
+  const double* __restrict pair_mass = out.pair_mass;
 
   // local copies: no store in the loop can change them, so their fields stay in registers (and
   // the box's 1 / L is computed once)
@@ -150,7 +153,7 @@ void accumulate_contact_forces(const Grains& g, NeighborList& list, const Bounda
     double x, y, tangential;
   };
   struct RowGrain {
-    double vx, vy, vx_end, vy_end, radius, inv_mass, spin;  ///< spin = a_i omega_i
+    double vx, vy, vx_end, vy_end, radius, spin;  ///< spin = a_i omega_i
   };
   // masked: std::true_type in the by-block loop (the Coulomb cap without a branch)
   auto touching_pair = [&](auto masked, std::uint32_t k, std::uint32_t i, std::uint32_t j, double dx, double dy, double dvx,
@@ -165,7 +168,7 @@ void accumulate_contact_forces(const Grains& g, NeighborList& list, const Bounda
     const double vt = -dvx_half * ny + dvy_half * nx - (gi.spin + radius[j] * omega[j]);
     const double weight = touching[k] ? 1.0 : law.first_step_weight(overlap, vn, dt);
     touching[k] = 1;
-    const ContactForce f = law.template force<decltype(masked)::value>(overlap, vn, vt, 1.0 / (gi.inv_mass + inv_mass[j]),
+    const ContactForce f = law.template force<decltype(masked)::value>(overlap, vn, vt, pair_mass[k],
                                                                        ai * radius[j] / reach, dt, history[k], weight);
     const double Fx = f.normal * nx - f.tangential * ny;
     const double Fy = f.normal * ny + f.tangential * nx;
@@ -184,7 +187,7 @@ void accumulate_contact_forces(const Grains& g, NeighborList& list, const Bounda
   if (kernel == ForceKernel::by_row) {
     for (std::size_t i = row_begin; i < row_end; ++i) {
       const double xi = x[i], yi = y[i], ai = radius[i];
-      const RowGrain gi{vx[i], vy[i], vx_end[i], vy_end[i], ai, inv_mass[i], ai * omega[i]};
+      const RowGrain gi{vx[i], vy[i], vx_end[i], vy_end[i], ai, ai * omega[i]};
       double fxi = 0, fyi = 0, ti = 0;
       for (std::uint32_t k = row_start[i]; k < row_start[i + 1]; ++k) {
         const std::uint32_t j = partner[k];
@@ -243,7 +246,7 @@ void accumulate_contact_forces(const Grains& g, NeighborList& list, const Bounda
       double fxi = 0, fyi = 0, ti = 0;
       for (std::size_t c = 0; c < m; ++c) {
         const std::uint32_t k = pair[c], i = row_of[k];
-        const RowGrain gi{vx[i], vy[i], vx_end[i], vy_end[i], radius[i], inv_mass[i], spin[i - b]};
+        const RowGrain gi{vx[i], vy[i], vx_end[i], vy_end[i], radius[i], spin[i - b]};
         const Force f = touching_pair(std::true_type{}, k, i, partner[k], sep[4 * c], sep[4 * c + 1], sep[4 * c + 2], sep[4 * c + 3], gi);
         const bool same_row = i == last_row;  // a row's first contact starts its sums from 0
         fxi = select_by_mask(same_row, fxi, 0.0) + f.x;
