@@ -35,7 +35,8 @@ struct LeesEdwardsBox {
 
   /// Put a grain back into [0, L) x [0, H); returns the change of its y image count.
   inline int wrap(double& x, double& y, double& vx) const {
-    // selects, not branches, so that the drift's loop vectorises (Engine::kick_drift_part)
+    // selects, not branches: no branch per grain in the drift (Engine::kick_drift_part; GCC 12 does
+    // not vectorise that loop even so). The multiply-add is written out: the drift does not contract.
     const bool up = y >= height, down = y < 0, crosses = up | down;
     const double s = up ? -1.0 : 1.0;  // the products below are exact
     y = crosses ? y + s * height : y;

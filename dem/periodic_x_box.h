@@ -20,7 +20,7 @@ struct PeriodicXBox {
 
   /// Put a grain back into [0, L) in x; y is open: returns 0 (no periodic crossing in y).
   inline int wrap(double& x, double&, double&) const {
-    const double back = mul_add(-length, std::floor(x / length), x);  // a select: the drift vectorises
+    const double back = mul_add(-length, std::floor(x / length), x);  // a select, as LeesEdwardsBox::wrap
     x = (x >= length) | (x < 0) ? back : x;
     return 0;
   }
