@@ -5,9 +5,13 @@
 //   static double minimum_restitution();              the least grains.restitution it can give
 //   double collision_time() const;                    of two mean grains: dt = dt_fraction times it
 //   static double first_step_weight(overlap, v_n, dt);  dashpot weight on a contact's first step
-//   ContactForce force(overlap, v_n, v_t, m_eff, R_eff, dt, double& history, weight) const;
+//   static double mass_term(m_eff);                   what force() reads of a pair's masses
+//   ContactForce force(overlap, v_n, v_t, mass_term, R_eff, dt, double& history, weight) const;
 //   double elastic_energy(overlap, R_eff) const;
 // (force: pure but for the tangential history; see dem/contact_force.h for the conventions).
+// mass_term is derived once for every listed pair at each list build (the engine's
+// derive_pair_mass_terms), so that what a law computes from the masses alone (the linear law's
+// sqrt(m_eff)) is not computed per contact and step.
 // The force loop (force_loop.h) is a template on the law; the engine holds one law of this
 // variant and picks the loop once per force pass. To add a law: its file, and its type in
 // ContactLaw below.

@@ -135,7 +135,7 @@ class Engine {
     a.io(vx_end_), a.io(vy_end_), a.io(row_bounds_), a.io(displacement_x_), a.io(displacement_y_);
     a.io(max_displacement2_), a.io(time_since_build_), a.io(height_at_build_), a.io(a_max_);
     reach_.clear();  // derived again by the next step (after check_state)
-    pair_mass_.clear();
+    pair_mass_term_.clear();
   }
 
   /// After loading a checkpoint: grains, list and buffers consistent; the thread count's row split.
@@ -194,19 +194,24 @@ class Engine {
     max_displacement2_ = 0;
     a_max_ = 0;
     for (double a : grains.radius) a_max_ = std::max(a_max_, a);
-    derive_pair_masses();
+    derive_pair_mass_terms();
     ++rebuilds;
   }
 
  private:
-  /// Every listed pair's effective mass, as the force pass computed it per touching pair before
-  /// (the same division: bit for bit the same forces). Derived from the list and the grains'
-  /// masses at each build, as the list is from their radii: a mass changes only before initialise().
-  void derive_pair_masses() {
-    pair_mass_.resize(list.pairs());
+  /// Every listed pair's mass term: the law's mass_term of the effective mass 1 / (1/m_i + 1/m_j)
+  /// (for the linear law sqrt(m_eff)), the same operations the force pass did per touching pair
+  /// and step before (bit for bit the same forces). Derived from the list and the grains' masses
+  /// at each build, as the list is from their radii: a mass changes only before initialise().
+  void derive_pair_mass_terms() {
+    pair_mass_term_.resize(list.pairs());
     const double* inv_mass = grains.inv_mass.data();
-    for (std::size_t k = 0; k < list.pairs(); ++k)
-      pair_mass_[k] = 1.0 / (inv_mass[list.row_of[k]] + inv_mass[list.partner[k]]);
+    std::visit(
+        [&](const auto& l) {
+          for (std::size_t k = 0; k < list.pairs(); ++k)
+            pair_mass_term_[k] = l.mass_term(1.0 / (inv_mass[list.row_of[k]] + inv_mass[list.partner[k]]));
+        },
+        law);
   }
 
   /// The grains thread t owns: those of its list rows.
@@ -306,7 +311,7 @@ class Engine {
     const std::size_t n = grains.size();
     if (reach_.size() != std::size_t(threads_)) find_reach();
     if (list.row_of.size() != list.pairs()) list.index_rows();  // after a checkpoint's load
-    if (pair_mass_.size() != list.pairs()) derive_pair_masses();  // after a checkpoint's load
+    if (pair_mass_term_.size() != list.pairs()) derive_pair_mass_terms();  // after a checkpoint's load
     if (vx_end_.size() == n && buffers_.size() == std::size_t(threads_)) return;
     buffers_.resize(std::size_t(threads_));
     extra_.assign(std::size_t(threads_ - 1) * 3, GrainArray<double>(n, 0.0));
@@ -367,7 +372,7 @@ class Engine {
   template <bool kRecord>
   void forces_part(int t) {
     ForceBuffer& buf = buffers_[std::size_t(t)];
-    buf.pair_mass = pair_mass_.data();
+    buf.pair_mass_term = pair_mass_term_.data();
     if (t == 0) {
       buf.fx = grains.fx.data(), buf.fy = grains.fy.data(), buf.torque = grains.torque.data();
     } else {
@@ -473,7 +478,7 @@ class Engine {
   std::vector<std::size_t> row_bounds_;
   std::vector<std::vector<Span>> reach_;  ///< per thread, derived from the list and row_bounds_ (find_reach)
   GrainArray<double> displacement_x_, displacement_y_;
-  std::vector<double> pair_mass_;  ///< per listed pair (derive_pair_masses; not state)
+  std::vector<double> pair_mass_term_;  ///< per listed pair (derive_pair_mass_terms; not state)
   double max_displacement2_ = 0, time_since_build_ = 0, height_at_build_ = 1, a_max_ = 0;
 };
 

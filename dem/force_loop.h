@@ -102,9 +102,10 @@ struct ForceBuffer {
   std::vector<std::uint32_t> touching_pair;  ///< scratch of the force pass: touching pairs of a block
   std::vector<double> touching_separation;   ///< and their separations
   KernelChoice kernel;                       ///< which loop this thread runs
-  /// per listed pair, its effective mass 1 / (1/m_i + 1/m_j): a constant of the pair, derived by the
-  /// engine at each list build (one division less per touching pair and step: +3.0-3.4% at 3.6k grains)
-  const double* pair_mass = nullptr;
+  /// per listed pair, the law's mass_term of its effective mass 1 / (1/m_i + 1/m_j): a constant of
+  /// the pair, derived by the engine at each list build (a division and, for the linear law, a
+  /// square root less per touching pair and step)
+  const double* pair_mass_term = nullptr;
 
   void reset_sums() {
     stress_xx = stress_xy = stress_yy = 0;
@@ -137,7 +138,7 @@ void accumulate_contact_forces(const Grains& g, NeighborList& list, const Bounda
   const std::uint32_t* __restrict row_of = list.row_of.data();
   double* __restrict history = list.tangential_displacement.data();
   std::uint8_t* __restrict touching = list.touching.data();
-  const double* __restrict pair_mass = out.pair_mass;
+  const double* __restrict pair_mass_term = out.pair_mass_term;
 
   // local copies: no store in the loop can change them, so their fields stay in registers (and
   // the box's 1 / L is computed once)
@@ -168,7 +169,7 @@ void accumulate_contact_forces(const Grains& g, NeighborList& list, const Bounda
     const double vt = -dvx_half * ny + dvy_half * nx - (gi.spin + radius[j] * omega[j]);
     const double weight = touching[k] ? 1.0 : law.first_step_weight(overlap, vn, dt);
     touching[k] = 1;
-    const ContactForce f = law.template force<decltype(masked)::value>(overlap, vn, vt, pair_mass[k],
+    const ContactForce f = law.template force<decltype(masked)::value>(overlap, vn, vt, pair_mass_term[k],
                                                                        ai * radius[j] / reach, dt, history[k], weight);
     const double Fx = f.normal * nx - f.tangential * ny;
     const double Fy = f.normal * ny + f.tangential * nx;

@@ -60,6 +60,10 @@ struct HertzLaw {
     return 0.4 * normal_stiffness * std::sqrt(effective_radius) * std::pow(overlap, 2.5);
   }
 
+  /// What force() reads of a pair's masses, derived once per pair at each list build: m_eff itself
+  /// (the dashpot takes sqrt(m_eff k_n a), with a per contact).
+  static double mass_term(double effective_mass) { return effective_mass; }
+
   static double first_step_weight(double overlap, double normal_velocity, double dt) {
     if (normal_velocity >= 0) return 1.0;
     const double s = overlap / -normal_velocity;
@@ -67,13 +71,13 @@ struct HertzLaw {
     return w < 1e6 ? w : 1e6;
   }
 
-  /// kMaskedCap: see capped_tangential_spring.
+  /// mass_term: the pair's mass_term(m_eff). kMaskedCap: see capped_tangential_spring.
   template <bool kMaskedCap = true>
-  ContactForce force(double overlap, double normal_velocity, double tangential_velocity, double effective_mass,
+  ContactForce force(double overlap, double normal_velocity, double tangential_velocity, double mass_term,
                      double effective_radius, double dt, double& tangential_displacement, double damping_weight) const {
     const double a = std::sqrt(effective_radius * overlap);
     const double k = normal_stiffness * a;
-    double fn = k * overlap - damping_weight * alpha * std::sqrt(effective_mass * k) * normal_velocity;
+    double fn = k * overlap - damping_weight * alpha * std::sqrt(mass_term * k) * normal_velocity;
     fn = fn > 0 ? fn : 0;
     return {fn, capped_tangential_spring<kMaskedCap>(tangential_stiffness * a, tangential_velocity, dt, friction * fn,
                                          tangential_displacement)};

@@ -57,18 +57,22 @@ struct LinearLaw {
     return w < 1.5 ? w : 1.5;
   }
 
+  /// What force() reads of a pair's masses, derived once per pair at each list build:
+  /// sqrt(m_eff), for the dashpot.
+  static double mass_term(double effective_mass) { return std::sqrt(effective_mass); }
+
   /// Elastic energy stored in an overlap.
   double elastic_energy(double overlap, double /*effective_radius*/) const {
     return 0.5 * normal_stiffness * overlap * overlap;
   }
 
   /// Force on grain i of a contact with overlap > 0; updates the tangential history.
-  /// kMaskedCap: see capped_tangential_spring.
+  /// mass_term: the pair's mass_term(m_eff). kMaskedCap: see capped_tangential_spring.
   template <bool kMaskedCap = true>
-  ContactForce force(double overlap, double normal_velocity, double tangential_velocity, double effective_mass,
+  ContactForce force(double overlap, double normal_velocity, double tangential_velocity, double mass_term,
                      double /*effective_radius*/, double dt, double& tangential_displacement,
                      double damping_weight) const {
-    const double eta = damping_weight * damping_prefactor * std::sqrt(effective_mass);
+    const double eta = damping_weight * damping_prefactor * mass_term;  // mass_term = sqrt(m_eff)
     double fn = normal_stiffness * overlap - eta * normal_velocity;
     fn = fn > 0 ? fn : 0;
     return {fn, capped_tangential_spring<kMaskedCap>(tangential_stiffness, tangential_velocity, dt, friction * fn,
