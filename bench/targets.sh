@@ -95,10 +95,12 @@ PY
 }
 whole_run "PS H = L = 60, I = 0.01, 200 t_i" 1.85 "$work/ps.toml" --set box.height=60 --set box.length=60 \
   --set drive.inertial_number=0.01 --set run.warmup=20 --set run.duration=180
-whole_run "PSG H = L = 30, 400 t_i" 1.7 "$here/../scenes/study-quick/psg-H30-v0.316.toml" \
-  --set box.length=30 --set run.warmup=50 --set run.duration=350
-whole_run "PF H = L = 30, 400 t_i" 1.7 "$here/../scenes/study-quick/pf-H30-G0.048.toml" \
-  --set box.length=30 --set run.warmup=50 --set run.duration=350
+# about 1200 grains, as the target says: H = 30, L = 40 (1194 grains; runs 4-14 used L = 30, 899
+# grains, where two threads have less work each to share the same waits)
+whole_run "PSG H = 30, L = 40, 400 t_i" 1.7 "$here/../scenes/study-quick/psg-H30-v0.316.toml" \
+  --set box.length=40 --set run.warmup=50 --set run.duration=350
+whole_run "PF H = 30, L = 40, 400 t_i" 1.7 "$here/../scenes/study-quick/pf-H30-G0.048.toml" \
+  --set box.length=40 --set run.warmup=50 --set run.duration=350
 
 echo "== 6. packing + compaction of 57.8k grains against a 100 t_i run (one thread)"
 out=$("$bench" --height 240 --threads 1 --steps 2000 --repeats 3 --warmup-steps 1000)
