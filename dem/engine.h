@@ -58,7 +58,8 @@ class Engine {
   Grains grains;
   Boundary box;
   BodyForce body_force;
-  ContactLaw law;  ///< one of the laws of contact_law.h, chosen at run time
+  ContactLaw law;  ///< one of the laws of contact_law.h, chosen at run time, before initialise() (each list
+                  ///< build derives the pairs' mass terms from it)
   NeighborList list;
   double dt = 1e-3;
   double skin = 0.25;
