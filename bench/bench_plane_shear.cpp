@@ -8,6 +8,9 @@
 // into a cell K times as long and as high (a periodic packing tiles into a periodic packing; the
 // affine profile of the big cell added), started there (start_from: no packing or compaction of
 // the big cell), warmed up and timed instead: K = 17 on H = 60 gives 1.04e6 grains.
+// --kernel auto|row|block: the force pass's loop (dem/force_loop.h): auto (the default) times both
+// after every list build and keeps the faster, as every run does; row or block forces one, from
+// the warm-up on (what each loop costs at a size).
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -15,6 +18,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -31,6 +35,7 @@ int main(int argc, char** argv) {
   int threads = 1, repeats = 5;
   long steps = 20000, warm = 5000;
   int tiles = 1;
+  std::optional<nlgran::dem::ForceKernel> kernel;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string k = argv[i];
     const char* v = argv[i + 1];
@@ -41,7 +46,12 @@ int main(int argc, char** argv) {
     else if (k == "--warmup-steps") warm = std::atol(v);
     else if (k == "--inertial-number") inertial = std::atof(v);
     else if (k == "--tiles") tiles = std::atoi(v);
-    else {
+    else if (k == "--kernel" && (std::strcmp(v, "auto") == 0 || std::strcmp(v, "row") == 0 || std::strcmp(v, "block") == 0)) {
+      if (std::strcmp(v, "auto") != 0) kernel = std::strcmp(v, "row") == 0 ? nlgran::dem::ForceKernel::by_row : nlgran::dem::ForceKernel::by_block;
+    } else if (k == "--kernel") {
+      std::fprintf(stderr, "--kernel %s: allowed auto, row, block\n", v);
+      return 2;
+    } else {
       std::fprintf(stderr, "unknown option %s\n", k.c_str());
       return 2;
     }
@@ -93,6 +103,7 @@ int main(int argc, char** argv) {
     sim->start_from(c);
     std::printf("tiled %d x %d: %zu grains\n", tiles, tiles, c.size());
   }
+  sim->force_loop(kernel);
   sim->drive_steps(warm);
   const auto grains = double(sim->counters().grains);
   std::vector<double> rates;
