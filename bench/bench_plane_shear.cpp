@@ -46,11 +46,14 @@ int main(int argc, char** argv) {
     else if (k == "--warmup-steps") warm = std::atol(v);
     else if (k == "--inertial-number") inertial = std::atof(v);
     else if (k == "--tiles") tiles = std::atoi(v);
-    else if (k == "--kernel" && (std::strcmp(v, "auto") == 0 || std::strcmp(v, "row") == 0 || std::strcmp(v, "block") == 0)) {
-      if (std::strcmp(v, "auto") != 0) kernel = std::strcmp(v, "row") == 0 ? nlgran::dem::ForceKernel::by_row : nlgran::dem::ForceKernel::by_block;
-    } else if (k == "--kernel") {
-      std::fprintf(stderr, "--kernel %s: allowed auto, row, block\n", v);
-      return 2;
+    else if (k == "--kernel") {
+      const std::string name = v;
+      if (name == "row") kernel = nlgran::dem::ForceKernel::by_row;
+      else if (name == "block") kernel = nlgran::dem::ForceKernel::by_block;
+      else if (name != "auto") {
+        std::fprintf(stderr, "--kernel %s: allowed auto, row, block\n", v);
+        return 2;
+      }
     } else {
       std::fprintf(stderr, "unknown option %s\n", k.c_str());
       return 2;
@@ -103,7 +106,7 @@ int main(int argc, char** argv) {
     sim->start_from(c);
     std::printf("tiled %d x %d: %zu grains\n", tiles, tiles, c.size());
   }
-  sim->force_loop(kernel);
+  sim->set_force_loop(kernel);
   sim->drive_steps(warm);
   const auto grains = double(sim->counters().grains);
   std::vector<double> rates;

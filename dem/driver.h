@@ -299,7 +299,7 @@ class Driver final : public Simulation {
   EngineCounters counters() const override {
     return {engine_.grains.size(), geometry_.measured(engine_), engine_.rebuilds, engine_.contacts, engine_.dt};
   }
-  void force_loop(std::optional<ForceKernel> kernel) override { engine_.force_kernel = kernel; }
+  void set_force_loop(std::optional<ForceKernel> kernel) override { engine_.force_kernel = kernel; }
   double control_stress() const override { return geometry_.control_stress(engine_); }
   double extent() const override { return geometry_.extent(engine_); }
 

@@ -35,6 +35,7 @@
 #include <chrono>
 #include <limits>
 #include <optional>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
@@ -135,8 +136,10 @@ class Engine {
     a.io(contacts), a.io(max_overlap), a.io(rebuilds);
     a.io(vx_end_), a.io(vy_end_), a.io(row_bounds_), a.io(displacement_x_), a.io(displacement_y_);
     a.io(max_displacement2_), a.io(time_since_build_), a.io(height_at_build_), a.io(a_max_);
-    reach_.clear();  // derived again by the next step (after check_state)
-    pair_mass_term_.clear();
+    if constexpr (std::is_same_v<A, StateReader>) {  // derived again by the next step (after check_state)
+      reach_.clear();
+      pair_mass_term_.clear();
+    }
   }
 
   /// After loading a checkpoint: grains, list and buffers consistent; the thread count's row split.
@@ -373,7 +376,6 @@ class Engine {
   template <bool kRecord>
   void forces_part(int t) {
     ForceBuffer& buf = buffers_[std::size_t(t)];
-    buf.pair_mass_term = pair_mass_term_.data();
     if (t == 0) {
       buf.fx = grains.fx.data(), buf.fy = grains.fy.data(), buf.torque = grains.torque.data();
     } else {
@@ -390,7 +392,7 @@ class Engine {
         [&](const auto& law_) {
           accumulate_contact_forces<Boundary, kRecord>(grains, list, box, law_, dt, row_bounds_[std::size_t(t)],
                                                        row_bounds_[std::size_t(t) + 1], buf, vx_end_.data(),
-                                                       vy_end_.data(), kernel);
+                                                       vy_end_.data(), pair_mass_term_.data(), kernel);
         },
         law);
     if (!force_kernel)

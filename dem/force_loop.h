@@ -102,10 +102,6 @@ struct ForceBuffer {
   std::vector<std::uint32_t> touching_pair;  ///< scratch of the force pass: touching pairs of a block
   std::vector<double> touching_separation;   ///< and their separations
   KernelChoice kernel;                       ///< which loop this thread runs
-  /// per listed pair, the law's mass_term of its effective mass 1 / (1/m_i + 1/m_j): a constant of
-  /// the pair, derived by the engine at each list build (a division and, for the linear law, a
-  /// square root less per touching pair and step)
-  const double* pair_mass_term = nullptr;
 
   void reset_sums() {
     stress_xx = stress_xy = stress_yy = 0;
@@ -118,12 +114,15 @@ struct ForceBuffer {
 /// `vx_end`, `vy_end`: velocities predicted at the end of the step (v_half + dt/2 F_old/m), used
 /// for the dashpot so that it acts on v(t + dt) as velocity Verlet requires; the tangential spring
 /// grows with the half-step velocity, which is the exact displacement rate over the step.
+/// `pair_mass_term`: per listed pair, the law's mass_term of its effective mass 1 / (1/m_i + 1/m_j),
+/// a constant of the pair the engine derives at each list build (a division and, for the linear
+/// law, a square root less per touching pair and step).
 template <class Boundary, bool kRecord, class Law>
 void accumulate_contact_forces(const Grains& g, NeighborList& list, const Boundary& box_in,
                                const Law& law_in, double dt, std::size_t row_begin,
                                std::size_t row_end, ForceBuffer& out,
                                const double* __restrict vx_end, const double* __restrict vy_end,
-                               ForceKernel kernel) {
+                               const double* __restrict pair_mass_term, ForceKernel kernel) {
   const double* __restrict x = g.x.data();
   const double* __restrict y = g.y.data();
   const double* __restrict vx = g.vx.data();
@@ -138,7 +137,6 @@ void accumulate_contact_forces(const Grains& g, NeighborList& list, const Bounda
   const std::uint32_t* __restrict row_of = list.row_of.data();
   double* __restrict history = list.tangential_displacement.data();
   std::uint8_t* __restrict touching = list.touching.data();
-  const double* __restrict pair_mass_term = out.pair_mass_term;
 
   // local copies: no store in the loop can change them, so their fields stay in registers (and
   // the box's 1 / L is computed once)

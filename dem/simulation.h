@@ -74,7 +74,7 @@ class Simulation {
   virtual EngineCounters counters() const = 0;
   /// The force pass's loop (force_loop.h): empty (the default) = timed after every list build,
   /// the faster kept; set = that loop always (benchmarks). No result depends on it.
-  virtual void force_loop(std::optional<ForceKernel> kernel) = 0;
+  virtual void set_force_loop(std::optional<ForceKernel> kernel) = 0;
   /// The normal stress the geometry controls (PS: the cell's sigma_yy; walled: the top wall's
   /// normal stress), in P_w, of the last step.
   virtual double control_stress() const = 0;
