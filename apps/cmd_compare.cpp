@@ -1,5 +1,6 @@
 // nlgran compare RUN.h5 [--scene SCENE.toml] [--models ...] [--statics] [--grid N] -o REPORT_DIR
-// Every model against a DEM run (DESIGN 1.5): report.json, report.md and plots.
+// Every model against a DEM run (docs/reference.md, "Compare and report"): report.json, report.md
+// and plots.
 #include <cmath>
 #include <cstdio>
 

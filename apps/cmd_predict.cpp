@@ -1,6 +1,6 @@
 // nlgran predict SCENE.toml [--from RUN.h5 | --stress FILE] [--models ...] [--grid N] [--convergence] -o PRED.h5
 // The continuum models on the stress of a DEM run (dem-stress) or of the scene's statics
-// (scene-stress), written to a prediction file (DESIGN 2.3).
+// (scene-stress), written to a prediction file (docs/reference.md, "Prediction file").
 #include <algorithm>
 #include <cmath>
 #include <cstdio>

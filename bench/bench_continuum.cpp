@@ -1,4 +1,4 @@
-// Benchmark of the continuum solvers (issue 4 targets): steady ngf on PF H = 40 with 1000 cells
+// Benchmark of the continuum solvers: steady ngf on PF H = 40 with 1000 cells
 // (target <= 50 us), PSG H = 30 with the unknown wall shear stress (<= 1 ms), the dynamic model
 // marched to steady state with CVODE (<= 50 ms), and for scale the Newton steady solve, the local
 // law and the scaling description. Each line: the median over `repeats` of the mean time per

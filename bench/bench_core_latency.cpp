@@ -1,7 +1,7 @@
 // The round trip of one cache line between two CPUs: two threads, each pinned to one CPU, pass a
 // counter back and forth (each waits for the other's store, then stores). What the engine's
 // threads pay each time one reads what the other wrote (a spin wait between phases, a grain
-// across the row split). On the 2-core VM of docs/performance.md's runs 9-10 it moved between
+// across the row split). On the 2-core VM of docs/performance-log.md's runs 9-10 it moved between
 // about 70 and 500 ns from minute to minute (the host places the VM's CPUs), while the two-thread
 // speed of small systems ranged over 0.8-1.95x one thread (a single measurement before a run did
 // not predict that run's speed): bench/targets.sh prints it beside the two-thread numbers.

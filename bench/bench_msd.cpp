@@ -1,4 +1,4 @@
-// Benchmark: memory of the MSD recording per grain (issue 15: at most 400 B per grain at 100
+// Benchmark: memory of the MSD recording per grain (the target: at most 400 B per grain at 100
 // origins), and the time of its events. Synthetic random walks of `--grains` grains over a
 // measurement of `--steps` steps with the run's schedule (msd_schedule: 100 origins, 48 lags, the
 // longest half the measurement, lags past a tenth of it from a thinned subset of the origins,

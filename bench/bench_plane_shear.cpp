@@ -1,4 +1,4 @@
-// Benchmark: particle-steps per second of sheared PS (DESIGN / issue 2), and peak memory.
+// Benchmark: particle-steps per second of sheared PS, and peak memory.
 //   bench_plane_shear --height 60 --threads 1 --steps 20000 --repeats 5
 // Prepares a PS packing (H = L = height, P_w/E = 1e-3, I = 0.01), shears it for a warm-up, then
 // times `repeats` blocks of `steps` steps and prints each block and the median. It also prints the

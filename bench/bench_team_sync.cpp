@@ -7,7 +7,7 @@
 // --boundary-grains G it moves what G grains of thread 1 that thread 0's rows reach cost the
 // engine: thread 1 writes 7 values of each in its drift (x, y, vx, vy, the end velocities, omega),
 // thread 0 reads them in its force pass and adds 3 (fx, fy, torque) into thread 1's arrays, which
-// thread 1 reads and zeroes in its reduction (docs/performance.md, "Threads").
+// thread 1 reads and zeroes in its reduction (docs/performance-log.md, "Threads").
 //   bench_team_sync [--steps N] [--repeats R] [--boundary-grains G]
 // Prints, for each, the median over the repeats of the wall time per step. The own-thread team
 // runs first, before libgomp starts its threads (with OMP_WAIT_POLICY=active, set here as nlgran

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The continuum side as a user gets it (issue 15): the run times that `nlgran predict` records in a
+# The continuum side as a user gets it: the run times that `nlgran predict` records in a
 # fresh process for steady ngf (and the other models) on 1000 cells of the PF H = 40 statics:
 # runtime_seconds, the median of the warm repeats of the prediction (continuum::timed_prediction),
 # and first_runtime_seconds, the process's first call (which also pays for the first touch of its

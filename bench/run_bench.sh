@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# PS benchmark of issue 2: particle-steps/s at ~3600 grains on 1 and 2 threads, and at ~900,
+# PS benchmark: particle-steps/s at ~3600 grains on 1 and 2 threads, and at ~900,
 # 14400 and 57600 grains on 1 thread; peak memory per grain. Medians of 5 blocks each.
 #   bash bench/run_bench.sh build/bench/bench_plane_shear
 set -eu

@@ -44,7 +44,7 @@ done < <(grep "ratio" "$work/ratio.txt")
 
 echo "== 2./3. cost per grain-step at 1.04e6 grains against 3.6k, engine memory (one thread)"
 # 3.6k, 1.04e6, 3.6k, 1.04e6, 3.6k: each 1.04e6 run against the mean of the 3.6k runs either side
-# (a VM's speed drifts by 10-30% over minutes; run 8 of docs/performance.md measured 1.29x once
+# (a VM's speed drifts by 10-30% over minutes; run 8 of docs/performance-log.md measured 1.29x once
 # and 1.12-1.14x in such an alternation an hour later)
 rate() { echo "$1" | sed -E 's/.*median ([0-9.e+]+) particle-steps.*/\1/'; }
 bytes() { echo "$1" | sed -E 's/.*MB \(([0-9]+) bytes\/grain.*/\1/'; }

@@ -1,8 +1,8 @@
 #pragma once
-// The whole comparison of one DEM run (DESIGN 1.5): every model on the run's own stress
-// (dem-stress) and, when asked, on the scene's statics (scene-stress); their scores beside
-// their run times; the DEM's own statistical error beside its wall time; the fits of each
-// model's free parameter (ngf: A, gradient: nu) and A_s, B_s (scaling); the study's checks.
+// The whole comparison of one DEM run (docs/reference.md, "Compare and report"): every model on the
+// run's own stress (dem-stress) and, when asked, on the scene's statics (scene-stress); their
+// scores beside their run times; the DEM's own statistical error beside its wall time; the fits of
+// each model's free parameter (ngf: A, gradient: nu) and A_s, B_s (scaling); the study's checks.
 #include <string>
 #include <vector>
 

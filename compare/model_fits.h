@@ -1,6 +1,6 @@
 #pragma once
-// Fits of the continuum models' free parameters to a walled DEM run (DESIGN 1.5), on the run's
-// own stress:
+// Fits of the continuum models' free parameters to a walled DEM run (docs/reference.md, "Compare
+// and report"), on the run's own stress:
 //   the parameter a model's spec names (ngf: A, gradient: nu): 1D minimisation of the weighted
 //     chi^2 of log10 I over the scored strips (scan of its log over the spec's range, then golden
 //     section); error from the curvature of chi^2, scaled by sqrt(chi^2 / dof).

@@ -1,5 +1,6 @@
 #pragma once
-// The study's checks on a DEM run (Kharel & Rognon; DESIGN 1.5), over the scored strips:
+// The study's checks on a DEM run (Kharel & Rognon; docs/reference.md, "Compare and report"), over
+// the scored strips:
 //   D / (d^2 shear rate) above and below yield (medians), D / (dv d) above yield (median),
 //   the log-log slopes of dv t_i / d against I at low (I < 1e-2) and high I (t_i = d sqrt(rho /
 //   sigma_yy) of the strip; the study finds ~0 below yield and ~1 at high I), the fraction of

@@ -1,12 +1,12 @@
 #pragma once
-// Scores of a continuum model against a DEM run (DESIGN 1.5): over the strips more than
-// `wall_margin` from either wall (walled flows; PS: all strips), the RMS of log10(model / DEM)
-// for I and for D, weighted by the DEM error bars (weight 1 / sigma_log^2, sigma_log =
-// err / (value ln 10), relative errors floored at 1%), separately above and below yield
-// (DEM mu against mu_s) and together. Strips where the DEM value is not positive are skipped;
-// a model value <= 0 where the DEM flows counts as 1e-10 (a model that predicts no flow there
-// gets a large, finite error) and is counted in `zero_strips`.
-// Model profiles are interpolated linearly onto the strip centres.
+// Scores of a continuum model against a DEM run (docs/reference.md, "Compare and report"): over the
+// strips more than `wall_margin` from either wall (walled flows; PS: all strips), the RMS of
+// log10(model / DEM) for I and for D, weighted by the DEM error bars (weight 1 / sigma_log^2,
+// sigma_log = err / (value ln 10), relative errors floored at 1%), separately above and below yield
+// (DEM mu against mu_s) and together. Strips where the DEM value is not positive are skipped; a
+// model value <= 0 where the DEM flows counts as 1e-10 (a model that predicts no flow there gets a
+// large, finite error) and is counted in `zero_strips`. Model profiles are interpolated linearly
+// onto the strip centres.
 #include <string>
 #include <vector>
 

@@ -1,7 +1,8 @@
 #pragma once
-// Error against run time for a model (DESIGN 1.4, issue: `nlgran predict --convergence`): the
-// same flow on a sequence of grids; for each grid the run time of a prediction (its runtime_seconds
-// from timed_prediction, predict.h: the median of warm repeats, as every model's) and the error
+// Error against run time for a model (`nlgran predict --convergence`; docs/reference.md, "Continuum
+// models"): the same flow on a sequence of grids; for each grid the run time of a prediction (its
+// runtime_seconds from timed_prediction, predict.h: the median of warm repeats, as every model's)
+// and the error
 //   max_y |shear rate(y) - reference(y)| / max_y |reference|,
 // the reference being an analytic shear rate where one exists, else the finest grid
 // (interpolated linearly onto the coarser nodes); order = log2(error(N/2) / error(N)).

@@ -1,5 +1,6 @@
 #pragma once
-// Dynamic non-local granular fluidity (Henann & Kamrin, PNAS 110, 6730, 2013; DESIGN 1.4):
+// Dynamic non-local granular fluidity (Henann & Kamrin, PNAS 110, 6730, 2013; docs/reference.md,
+// "Continuum models"):
 //   t0 dg/dt = A^2 d^2 g'' - (mu_s - mu) g - b sqrt(rho d^2 / P) mu g^2 ,
 // on the grid nodes with the vertex-centred finite volumes of fluidity_steady.h. Its steady
 // states: above yield and uniform, g = g_loc; below yield, for g << sqrt(P)(mu_s - mu)/(b mu),

@@ -1,5 +1,6 @@
 #pragma once
-// Steady non-local granular fluidity (Kamrin & Koval, PRL 108, 178301, 2012), DESIGN 1.4:
+// Steady non-local granular fluidity (Kamrin & Koval, PRL 108, 178301, 2012); docs/reference.md,
+// "Continuum models":
 //   xi^2 g'' = g - g_loc,  xi = A d / sqrt|mu - mu_s|,  g = shear rate / mu,
 // solved in the singularity-free form
 //   A^2 d^2 g'' = |mu - mu_s| (g - g_loc)

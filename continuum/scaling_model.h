@@ -1,5 +1,6 @@
 #pragma once
-// The scaling description of non-local flows (Kharel & Rognon; DESIGN 1.4), units d = 1:
+// The scaling description of non-local flows (Kharel & Rognon; docs/reference.md, "Continuum
+// models"), units d = 1:
 //   I(y) = |mu - mu_0|^beta F(|mu - mu_0|^nu |y - y_0| / d),  beta = nu = 1,
 // y_0 the nearest position where mu(y_0) = mu_0 (a root of the piecewise-linear mu(y); a flow
 // may have several, as PF), and

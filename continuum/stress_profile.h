@@ -1,5 +1,6 @@
 #pragma once
-// The stress across a flow, the input of every continuum model (DESIGN 1.4):
+// The stress across a flow, the input of every continuum model (docs/reference.md, "Continuum
+// models"):
 //   mu(y) = |sigma_xy| / sigma_yy, pressure(y) = sigma_yy (units of P_w), and the sign of the
 //   velocity gradient dvx/dy that the shear stress drives (compression-positive stress:
 //   dvx/dy has the sign of -sigma_xy).

@@ -1,5 +1,6 @@
 #pragma once
-// Wall conditions for the fluidity g at the two walls (DESIGN 1.4, scene key model.wall_bc):
+// Wall conditions for the fluidity g at the two walls (docs/reference.md, "Continuum models"; scene
+// key model.wall_bc):
 //   neumann  g' = 0 (default)
 //   local    g = g_loc(mu_wall, P_wall)
 //   zero     g = 0

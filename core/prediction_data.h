@@ -1,7 +1,7 @@
 #pragma once
 // What a continuum model predicts for one flow, as plain tables: the content of a prediction
-// file (DESIGN 2.3). Profiles are on the model's grid nodes, y from the bottom wall line.
-// Units: d = rho = P_w = 1 (t_i = 1).
+// file (docs/reference.md, "Prediction file"). Profiles are on the model's grid nodes, y from the
+// bottom wall line. Units: d = rho = P_w = 1 (t_i = 1).
 #include <map>
 #include <string>
 #include <vector>

@@ -1,5 +1,5 @@
 #pragma once
-// The prediction file (HDF5, DESIGN 2.3), written atomically.
+// The prediction file (HDF5, docs/reference.md, "Prediction file"), written atomically.
 //   /                attrs format = "nlgran-prediction-1", geometry, scene (TOML), version,
 //                    stress_source (dem-stress | scene-stress), run (run file, if any)
 //   /models/<model>  datasets y, mu, pressure, shear_rate, inertial_number, vx, diffusivity,

@@ -1,8 +1,8 @@
 #pragma once
-// What a DEM run measures, as plain tables: the content of a run file (DESIGN 2.2).
-// Profiles are over strips of width bin_width; y is the strip centre (walled flows: relative to
-// the bottom wall line; PS: in the periodic cell). Every value has an error bar from block
-// averaging and the count of samples behind it.
+// What a DEM run measures, as plain tables: the content of a run file (docs/reference.md, "Run
+// file"). Profiles are over strips of width bin_width; y is the strip centre (walled flows:
+// relative to the bottom wall line; PS: in the periodic cell). Every value has an error bar from
+// block averaging and the count of samples behind it.
 #include <cmath>
 #include <cstdint>
 #include <map>

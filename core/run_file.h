@@ -1,6 +1,6 @@
 #pragma once
-// The run file (HDF5, DESIGN 2.2), written atomically: to a temporary name beside the target,
-// then renamed, so a reader never sees a half-written file.
+// The run file (HDF5, docs/reference.md, "Run file"), written atomically: to a temporary name
+// beside the target, then renamed, so a reader never sees a half-written file.
 //   /            attrs format = "nlgran-run-2", units, threads, geometry, scene (TOML text), name,
 //                version, commit, command, date
 //   /run         attrs steps, grains, wall_grains, dt, simulated_time, measured_time,

@@ -1,6 +1,6 @@
 #pragma once
-// A scene: one flow to simulate and/or predict, read from a TOML file (DESIGN 2.1).
-// All quantities are in the units of core/units.h (d = rho = P_w = 1).
+// A scene: one flow to simulate and/or predict, read from a TOML file (docs/reference.md, "Scene
+// reference"). All quantities are in the units of core/units.h (d = rho = P_w = 1).
 #include <cstdint>
 #include <string>
 #include <vector>

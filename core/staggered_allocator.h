@@ -10,7 +10,7 @@
 // earlier stores at the same page offset may add to it; not measured apart). Measured on an AMD
 // EPYC of family 25 (Zen 3: 32 KiB 8-way L1), the plane-shear bench on one thread: 291k grains
 // 7.7e6 particle-steps/s with page-aligned arrays, 1.5e7 with staggered ones; 1.04e6 grains 7.75e6
-// -> 1.14e7 (docs/performance.md, "Arrays that share a cache set").
+// -> 1.14e7 (docs/performance-log.md, "Arrays that share a cache set").
 // Small allocations are passed to the heap as they are (aligned to 64 bytes).
 // Every allocation has a guard of 4 KiB before and after it, which no loop touches. The hardware
 // prefetcher runs ahead of a streaming loop past the end of its array (within the 4 KiB page),

@@ -1,5 +1,5 @@
 #pragma once
-// The one unit system of nlgran (DESIGN 1):
+// The one unit system of nlgran (docs/reference.md, "Units"):
 //   length    mean grain diameter        d   = 1
 //   density   2D grain density (mass/area) rho = 1   -> a grain of diameter d_i has mass
 //             m_i = pi d_i^2 / 4 and moment of inertia m_i d_i^2 / 8

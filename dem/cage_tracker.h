@@ -1,10 +1,10 @@
 #pragma once
-// Cage-escape events (DESIGN 1.3, optional: measure.cage_events). Each grain's cage is the mean
-// of its positions since it last escaped; an escape is a position farther than cage_radius from
-// that mean, after which the cage restarts at the grain. Positions are followed in the frame of
-// the local mean flow: x advances by (v_x - mean v_x of its strip) per sample interval, so shear
-// advection is not counted as escaping. The rate nu(y) = escapes / (grain-samples x interval),
-// per grain per t_i, with a Poisson error.
+// Cage-escape events (docs/measurements.md; optional: measure.cage_events). Each grain's cage is
+// the mean of its positions since it last escaped; an escape is a position farther than cage_radius
+// from that mean, after which the cage restarts at the grain. Positions are followed in the frame
+// of the local mean flow: x advances by (v_x - mean v_x of its strip) per sample interval, so shear
+// advection is not counted as escaping. The rate nu(y) = escapes / (grain-samples x interval), per
+// grain per t_i, with a Poisson error.
 #include <cstdint>
 #include <vector>
 

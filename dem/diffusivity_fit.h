@@ -1,5 +1,5 @@
 #pragma once
-// Diffusivity from a mean square displacement curve (DESIGN 1.3).
+// Diffusivity from a mean square displacement curve (docs/measurements.md).
 //
 // Local exponent alpha(t) = d ln Delta^2 / d ln t (centred differences on the log-spaced lags).
 // Diffusive window: the latest contiguous run of lags (at least 3) where |alpha - 1| <= tolerance,

@@ -327,8 +327,8 @@ class Engine {
 
   // The first half kick and the drift of a thread's grains. The arrays are read through restrict
   // pointers and the boundary's wrap selects instead of branching: +4.4-5% a step at 3.6k grains
-  // (docs/performance.md). Compiled without contraction, every multiply-add written out (mul_add)
-  // where GCC had contracted the loop of before, which read through the vectors: the same
+  // (docs/performance-log.md). Compiled without contraction, every multiply-add written out
+  // (mul_add) where GCC had contracted the loop of before, which read through the vectors: the same
   // roundings, the same trajectories bit for bit (the golden runs), whatever the compiler fuses.
   __attribute__((optimize("fp-contract=off"))) void kick_drift_part(int t, double y_scale) {
     const auto [lo, hi] = own(t);

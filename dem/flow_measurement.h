@@ -1,9 +1,9 @@
 #pragma once
-// The measurement phase shared by every geometry (DESIGN 1.3): strip profiles sampled every
-// ~0.1 t_i into 10 time blocks, the MSD per strip of origin on the fly, and at the end the
-// diffusivity, caging and fit window of every strip (and, for PS, of the whole cell).
-// The drivers (plane_shear, walled_flow) own the stepping and the frame; this class owns what is
-// accumulated and how it becomes a RunData.
+// The measurement phase shared by every geometry (docs/measurements.md): strip profiles sampled
+// every ~0.1 t_i into 10 time blocks, the MSD per strip of origin on the fly, and at the end the
+// diffusivity, caging and fit window of every strip (and, for PS, of the whole cell). The drivers
+// (plane_shear, walled_flow) own the stepping and the frame; this class owns what is accumulated
+// and how it becomes a RunData.
 #include <cstdint>
 #include <optional>
 #include <random>

@@ -1,5 +1,5 @@
 #pragma once
-// Mean square displacement of unwrapped y, per strip of origin, on the fly (DESIGN 1.3):
+// Mean square displacement of unwrapped y, per strip of origin, on the fly (docs/measurements.md):
 //   Delta^2(t, y) = < (y_i(t_j + t) - y_i(t_j))^2 >  over grains i in strip y at t_j and over
 //   M reference times t_j drawn at random in the measurement, on log-spaced lags t.
 // Only the positions at the M origins are stored (freed after the origin's last lag), never a

@@ -1,8 +1,9 @@
 #pragma once
-// A rough wall (DESIGN 1.2): a row of aligned, touching grains of mean diameter 2d with the
-// scene's polydispersity, closing on itself over the periodic length L. Diameters are drawn
-// uniformly in [(1-p) 2d, (1+p) 2d] until their sum passes L, then all scaled by one factor so
-// that they sum to L exactly; centres on the wall line, each touching its neighbours.
+// A rough wall (docs/reference.md, "Physics as built"): a row of aligned, touching grains of mean
+// diameter 2d with the scene's polydispersity, closing on itself over the periodic length L.
+// Diameters are drawn uniformly in [(1-p) 2d, (1+p) 2d] until their sum passes L, then all scaled
+// by one factor so that they sum to L exactly; centres on the wall line, each touching its
+// neighbours.
 #include <random>
 #include <vector>
 

@@ -1,5 +1,5 @@
 #pragma once
-// Time-averaged strip profiles (DESIGN 1.3) with block error bars.
+// Time-averaged strip profiles (docs/measurements.md) with block error bars.
 //
 // Each sample adds, per strip of width w (strip k covers [y0 + k w, y0 + (k+1) w)):
 //  - the area of the disk pieces inside it (phi = area / (L w));

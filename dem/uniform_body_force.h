@@ -1,7 +1,7 @@
 #pragma once
-// BodyForce policy of the walled flows (DESIGN 1.2): f = m_i g on every mobile grain, with
-// g = (gx, gy) in units of P_w / (rho d) (so |g| = G, the scene's `gravity`): PSG gravity
-// (0, -G), PF drive (+G, 0). PS uses NoBodyForce (engine.h) and compiles none of this.
+// BodyForce policy of the walled flows (docs/reference.md, "Physics as built"): f = m_i g on every
+// mobile grain, with g = (gx, gy) in units of P_w / (rho d) (so |g| = G, the scene's `gravity`):
+// PSG gravity (0, -G), PF drive (+G, 0). PS uses NoBodyForce (engine.h) and compiles none of this.
 namespace nlgran::dem {
 
 struct UniformBodyForce {

@@ -1,5 +1,6 @@
 // Steady non-local fluidity against closed-form solutions (cosh, Airy, g = g_loc), its order of
-// convergence on uniform and non-uniform grids, and the stiff and extreme cases of DESIGN 1.4.
+// convergence on uniform and non-uniform grids, and the stiff and extreme cases the continuum
+// models must survive.
 #include <catch2/catch.hpp>
 
 #include <cmath>

@@ -239,7 +239,7 @@ TEST_CASE("long lags from a thinned subset of origins: trusted lags unchanged, l
   CHECK(served.back() <= (all.origins + 7) / 8);
   INFO("peak snapshot bytes per grain: every origin " << double(peak_all) / grains << ", thinned "
                                                       << double(peak_thin) / grains);
-  CHECK(double(peak_thin) / grains <= 400);  // issue 15's target; 608 B with every origin at every lag
+  CHECK(double(peak_thin) / grains <= 400);  // the target; 608 B with every origin at every lag
   CHECK(double(peak_all) / grains > 600);
   // scatter at each thinned lag, and the mean against 2 D t
   double worst = 0;

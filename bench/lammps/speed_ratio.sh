@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# nlgran against LAMMPS per core on the same PS system (issue 15): one process / one thread each,
+# nlgran against LAMMPS per core on the same PS system: one process / one thread each,
 # LAMMPS `pair granular hooke` + linear_history + mass_velocity damping, skin 0.3 d, neighbour check
 # every step (bench/lammps/plane_shear.in), nlgran bench_plane_shear (median of 5 blocks), at about
 # 3.6k and 57.6k grains. Prints particle-steps/s of both and their ratio.

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Validation (ctest -L validation) of the walled engine, issue 3: the study's PSG H = 30 and
+# Validation (ctest -L validation) of the walled engine: the study's PSG H = 30 and
 # PF H = 40 flows (scenes/validation/psg-H30-v0.316.toml, pf-H40-G0.036.toml; about 11 and 9
 # minutes on one core). Checks that the sub-yield layers creep and that the shear rate is
 # resolved there: no strip shears against the stress, I falls from strip to strip away from the
