@@ -24,9 +24,12 @@
 //
 // Verlet-list rebuild: each grain accumulates its displacement relative to the streaming field
 // u = shear_rate (y - H/2) e_x of the boundary (non-affine displacement; a crossing grain keeps it
-// continuous). Two listed grains get closer than at the build by at most
-//   2 max|d_na| + shear_rate * reach * t + reach * |ln(H / H_build)|,  reach = 2 a_max + skin,
-// so the list is rebuilt when that exceeds the skin.
+// continuous). Two grains get closer than at the build by at most
+//   min(2 max|d_na|, S) + shear_rate * reach * t + reach * |ln(H / H_build)|,  reach = 2 a_max + skin,
+// S the diagonal of the box that holds every grain's d_na (no two d_na differ by more), so the
+// list is rebuilt when that exceeds the skin. S is what a uniform translation does not change: a
+// Poiseuille plug moving at v past walls at rest has 2 max|d| = 2 v t but S about v t (its list
+// was rebuilt every 74-117 steps, with S every 105-164; test [list] checks the bound).
 #include <omp.h>
 
 #include <algorithm>
@@ -105,7 +108,7 @@ class Engine {
                [&](int t) {  // each thread decides once, and all alike, from the drift's maxima
                  double m2 = max_displacement2_;
                  for (double m : max_d2_) m2 = std::max(m2, m);
-                 expired_[std::size_t(t)] = rebuild_needed(m2, since_build);
+                 expired_[std::size_t(t)] = rebuild_needed(m2, displacement_spread(), since_build);
                  if (!expired_[std::size_t(t)]) forces_part<kRecord>(t);
                },
                [&](int t) {
@@ -320,6 +323,7 @@ class Engine {
     buffers_.resize(std::size_t(threads_));
     extra_.assign(std::size_t(threads_ - 1) * 3, GrainArray<double>(n, 0.0));
     max_d2_.assign(std::size_t(threads_), 0.0);
+    spread_.assign(std::size_t(threads_), {});
     expired_.assign(std::size_t(threads_), 0);
     kinetic_.assign(std::size_t(threads_), 0.0);
     vx_end_ = grains.vx, vy_end_ = grains.vy;
@@ -364,11 +368,31 @@ class Engine {
       return mul_add(ex, ex, ey * ey);
     };
     double m2 = 0;
+    Spread s;
     for_own(t, lo, hi, [&](std::size_t i) {
       const double d2 = drift(i);
       m2 = m2 < d2 ? d2 : m2;
+      if constexpr (Boundary::kSpreadBound) {
+        const double ex = moved_x[i], ey = moved_y[i];
+        s.x_lo = ex < s.x_lo ? ex : s.x_lo, s.x_hi = ex > s.x_hi ? ex : s.x_hi;
+        s.y_lo = ey < s.y_lo ? ey : s.y_lo, s.y_hi = ey > s.y_hi ? ey : s.y_hi;
+      }
     });
     max_d2_[std::size_t(t)] = m2;
+    spread_[std::size_t(t)] = s;
+  }
+
+  /// The diagonal of the box that holds every grain's displacement since the build (over all
+  /// threads' grains): no two grains' displacements differ by more. Infinite where the boundary
+  /// does not ask for it (kSpreadBound).
+  double displacement_spread() const {
+    if constexpr (!Boundary::kSpreadBound) return std::numeric_limits<double>::infinity();
+    Spread all;
+    for (const Spread& s : spread_)
+      all.x_lo = std::min(all.x_lo, s.x_lo), all.x_hi = std::max(all.x_hi, s.x_hi),
+      all.y_lo = std::min(all.y_lo, s.y_lo), all.y_hi = std::max(all.y_hi, s.y_hi);
+    if (!(all.x_hi >= all.x_lo && all.y_hi >= all.y_lo)) return std::numeric_limits<double>::infinity();  // no grains
+    return std::hypot(all.x_hi - all.x_lo, all.y_hi - all.y_lo);
   }
 
   /// Zero this thread's force arrays over the grains its rows reach, then add the contact forces
@@ -463,9 +487,9 @@ class Engine {
     }
   }
 
-  bool rebuild_needed(double max_displacement2, double time_since_build) const {
+  bool rebuild_needed(double max_displacement2, double spread, double time_since_build) const {
     const double reach = 2 * a_max_ + skin;
-    const double drift = 2 * std::sqrt(max_displacement2) +
+    const double drift = std::min(2 * std::sqrt(max_displacement2), spread) +
                          std::fabs(streaming_rate()) * reach * time_since_build +
                          reach * std::fabs(std::log(box.height / height_at_build_));
     return drift > skin;
@@ -476,6 +500,12 @@ class Engine {
   std::vector<ForceBuffer> buffers_;
   std::vector<GrainArray<double>> extra_;  ///< force arrays of threads 1.. (fx, fy, torque each)
   std::vector<double> max_d2_, kinetic_;
+  /// The range of the grains' displacements since the build, per thread (the drift's)
+  struct Spread {
+    double x_lo = std::numeric_limits<double>::infinity(), x_hi = -std::numeric_limits<double>::infinity();
+    double y_lo = std::numeric_limits<double>::infinity(), y_hi = -std::numeric_limits<double>::infinity();
+  };
+  std::vector<Spread> spread_;
   std::vector<char> expired_;  ///< each thread's decision this step: the list must be rebuilt
   GrainArray<double> vx_end_, vy_end_;  ///< velocities predicted at the end of the step (dashpot)
   std::vector<std::size_t> row_bounds_;

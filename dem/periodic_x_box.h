@@ -15,6 +15,10 @@ struct PeriodicXBox {
   double length = 0;
   double height = 0;
   double shear_velocity = 0;
+  /// The list's rebuild bound also uses the spread of the displacements (engine.h): the flow between
+  /// the walls moves on the whole (a Poiseuille plug past walls at rest), which the streaming field
+  /// does not follow.
+  static constexpr bool kSpreadBound = true;
 
   inline void minimum_image(double& dx, double&, double&) const { nearest_periodic_image(dx, length); }
 
