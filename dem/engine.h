@@ -29,7 +29,9 @@
 // S the diagonal of the box that holds every grain's d_na (no two d_na differ by more), so the
 // list is rebuilt when that exceeds the skin. S is what a uniform translation does not change: a
 // Poiseuille plug moving at v past walls at rest has 2 max|d| = 2 v t but S about v t (its list
-// was rebuilt every 74-117 steps, with S every 105-164; test [list] checks the bound).
+// was rebuilt every 74-117 steps, with S every 105-164; test [list] checks the bound). S is
+// computed where the boundary asks for it (Boundary::kSpreadBound: the walled flows), else
+// infinite: plane shear's d_na are isotropic and S was rarely the smaller.
 #include <omp.h>
 
 #include <algorithm>
@@ -391,7 +393,8 @@ class Engine {
     for (const Spread& s : spread_)
       all.x_lo = std::min(all.x_lo, s.x_lo), all.x_hi = std::max(all.x_hi, s.x_hi),
       all.y_lo = std::min(all.y_lo, s.y_lo), all.y_hi = std::max(all.y_hi, s.y_hi);
-    if (!(all.x_hi >= all.x_lo && all.y_hi >= all.y_lo)) return std::numeric_limits<double>::infinity();  // no grains
+    if (!(all.x_hi >= all.x_lo && all.y_hi >= all.y_lo))  // no grains
+      return std::numeric_limits<double>::infinity();
     return std::hypot(all.x_hi - all.x_lo, all.y_hi - all.y_lo);
   }
 
