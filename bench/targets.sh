@@ -77,20 +77,24 @@ nlgran, out, repeats, latency = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.
 label, target, args = sys.argv[5], float(sys.argv[6]), sys.argv[7:]
 t = {1: [], 2: []}
 trips = []
-for _ in range(repeats):
-    # the round trip between the cores just before each pair (what the second thread pays)
+def trip():
     m = re.search(r"median ([0-9]+) ns", subprocess.run([latency, "--repeats", "3"], capture_output=True, text=True).stdout)
-    trips.append(m.group(1) if m else "?")
+    return m.group(1) if m else "?"
+for _ in range(repeats):
     for th in (1, 2):
+        # the round trip between the cores just before and after the two-thread run (what the
+        # second thread pays; the VM's moves within minutes)
+        if th == 2: before = trip()
         t0 = time.monotonic()
         subprocess.run([nlgran, "run", *args, "-o", out, "--threads", str(th), "-q"], check=True, stderr=subprocess.DEVNULL)
         t[th].append(time.monotonic() - t0)
+        if th == 2: trips.append(f"{before}/{trip()}")
 a, b = statistics.median(t[1]), statistics.median(t[2])
 grains = h5py.File(out, "r")["run"].attrs["grains"]
 print(f"   {label:34s} {grains:5d} grains: 1 thread {a:6.1f} s, 2 threads {b:6.1f} s: {a / b:.2f}x "
       f"(target >= {target:g}) -> {'met' if a / b >= target else 'NOT met'}")
 print(f"   {'':34s} each pair: " + ", ".join(f"{x:.2f}x" for x in (p / q for p, q in zip(t[1], t[2]))) +
-      "; round trip between the cores before each: " + ", ".join(trips) + " ns")
+      "; round trip between the cores before/after each two-thread run: " + ", ".join(trips) + " ns")
 PY
 }
 whole_run "PS H = L = 60, I = 0.01, 200 t_i" 1.85 "$work/ps.toml" --set box.height=60 --set box.length=60 \

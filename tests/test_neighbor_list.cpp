@@ -36,9 +36,10 @@ int unlisted_touching_pairs(const E& e) {
 TEST_CASE("every touching pair is listed at every step, in a stream past fixed obstacles and in a sheared gas",
           "[contact][list]") {
   const GrainParams material;  // the scene's defaults
-  SECTION("a stream at U = 2 past immobile grains (walled flows: no streaming field)") {
+  // a stream at U = 2 past immobile grains (walled flows: no streaming field), on 1 or 2 threads
+  auto stream = [&](int threads) {
     const auto init = test::random_gas(3, 30, 0.7, 0.3, true);
-    dem::Engine<dem::PeriodicXBox> e;
+    dem::Engine<dem::PeriodicXBox> e(threads);
     e.law = dem::contact_law(material);
     e.dt = 0.02 * dem::collision_time(e.law);
     e.box = dem::PeriodicXBox{30, 30, 0};
@@ -65,7 +66,9 @@ TEST_CASE("every touching pair is listed at every step, in a stream past fixed o
     CHECK(missing == 0);
     CHECK(touching_steps > 2500);
     CHECK(e.rebuilds > 20);  // the list was rebuilt often: the criterion decided many times
-  }
+  };
+  SECTION("a stream past immobile grains, one thread") { stream(1); }
+  SECTION("a stream past immobile grains, two threads (each thread's spread merged)") { stream(2); }
   SECTION("a sheared Lees-Edwards gas (plane shear: displacements against the streaming field)") {
     auto e = test::make_engine(test::random_gas(5, 30, 0.7, 0.3, true), material, 0.02, 30);
     e.box.shear_velocity = 3.0;  // shear rate 0.1
