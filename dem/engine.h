@@ -31,7 +31,7 @@
 // Poiseuille plug moving at v past walls at rest has 2 max|d| = 2 v t but S about v t (its list
 // was rebuilt every 74-117 steps, with S every 105-164; test [list] checks the bound). S is
 // computed where the boundary asks for it (Boundary::kSpreadBound: the walled flows), else
-// infinite: plane shear's d_na are isotropic and S was rarely the smaller.
+// infinite: plane shear's d_na have no common drift, and with S its bench rebuilt no less often.
 #include <omp.h>
 
 #include <algorithm>
@@ -41,6 +41,7 @@
 #include <limits>
 #include <optional>
 #include <type_traits>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -356,7 +357,7 @@ class Engine {
     double* __restrict moved_x = displacement_x_.data();
     double* __restrict moved_y = displacement_y_.data();
     const Boundary b = box;
-    // grain i; returns its squared displacement since the list build
+    // grain i; returns its displacement since the list build
     auto drift = [&](std::size_t i) {
       const double ux = mul_add(half * fx[i], inv_mass[i], vx[i]), uy = mul_add(half * fy[i], inv_mass[i], vy[i]);
       omega[i] = mul_add(half * torque[i], inv_inertia[i], omega[i]);
@@ -367,15 +368,15 @@ class Engine {
       vx_end[i] = mul_add(half * fx[i], inv_mass[i], wx);
       vy_end[i] = mul_add(half * fy[i], inv_mass[i], uy);
       moved_x[i] = ex, moved_y[i] = ey;
-      return mul_add(ex, ex, ey * ey);
+      return std::pair{ex, ey};
     };
     double m2 = 0;
     Spread s;
     for_own(t, lo, hi, [&](std::size_t i) {
-      const double d2 = drift(i);
+      const auto [ex, ey] = drift(i);
+      const double d2 = mul_add(ex, ex, ey * ey);
       m2 = m2 < d2 ? d2 : m2;
       if constexpr (Boundary::kSpreadBound) {
-        const double ex = moved_x[i], ey = moved_y[i];
         s.x_lo = ex < s.x_lo ? ex : s.x_lo, s.x_hi = ex > s.x_hi ? ex : s.x_hi;
         s.y_lo = ey < s.y_lo ? ey : s.y_lo, s.y_hi = ey > s.y_hi ? ey : s.y_hi;
       }

@@ -19,8 +19,9 @@ struct LeesEdwardsBox {
   double offset = 0;          ///< x shift of the image above, in [0, L)
   double shear_velocity = 0;  ///< velocity of the image above relative to the box, shear rate * H
   /// The list's rebuild bound does not use the spread of the displacements (engine.h): measured
-  /// against the streaming field, plane shear's are isotropic, and the spread (the range of four
-  /// components) is then rarely below twice the largest; not computing it saved ~1% a step.
+  /// against the streaming field, plane shear's have no common drift to take out. With it the 3.6k
+  /// bench rebuilt no less often (469 against 518 steps, along another trajectory) and ran 1.1%
+  /// slower (medians of 7).
   static constexpr bool kSpreadBound = false;
 
   /// Turn x_i - x_j, y_i - y_j, vx_i - vx_j into the minimum-image pair values.

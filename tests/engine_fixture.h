@@ -1,5 +1,7 @@
 #pragma once
-// Small engines for the tests: a few grains in a large Lees-Edwards box (zero shear unless set).
+// Small engines for the tests: a few grains in a large Lees-Edwards box (zero shear unless set),
+// or in any boundary with immobile grains (make_engine_in).
+#include <cstdint>
 #include <random>
 #include <vector>
 
@@ -14,23 +16,37 @@ struct GrainInit {
   double x, y, vx, vy, omega, diameter;
 };
 
-inline dem::Engine<dem::LeesEdwardsBox> make_engine(const std::vector<GrainInit>& grains,
-                                                    const GrainParams& material, double dt_fraction,
-                                                    double box = 40, int threads = 1) {
-  dem::Engine<dem::LeesEdwardsBox> e(threads);
+/// An engine of `grains` in `box`; the grains from `mobile_count` on are immobile (inverse mass
+/// and inertia 0, at rest: the rough walls' grains), after the mobile ones.
+template <class Boundary>
+dem::Engine<Boundary> make_engine_in(const Boundary& box, const std::vector<GrainInit>& grains,
+                                     const GrainParams& material, double dt_fraction, int threads = 1,
+                                     std::size_t mobile_count = SIZE_MAX) {
+  dem::Engine<Boundary> e(threads);
   e.law = dem::contact_law(material);
   e.dt = dt_fraction * dem::collision_time(e.law);
-  e.box = dem::LeesEdwardsBox{box, box, 0, 0};
+  e.box = box;
   e.sort_every_rebuilds = 0;  // keep grain indices fixed for the checks
+  e.mobile_count = mobile_count;
   e.grains.resize(grains.size());
   for (std::size_t i = 0; i < grains.size(); ++i) {
     const auto& g = grains[i];
+    const bool mobile = i < mobile_count;
     e.grains.set_diameter(i, g.diameter);
     e.grains.x[i] = g.x, e.grains.y[i] = g.y;
-    e.grains.vx[i] = g.vx, e.grains.vy[i] = g.vy, e.grains.omega[i] = g.omega;
+    e.grains.vx[i] = mobile ? g.vx : 0.0, e.grains.vy[i] = mobile ? g.vy : 0.0;
+    e.grains.omega[i] = mobile ? g.omega : 0.0;
+    if (!mobile) e.grains.inv_mass[i] = 0, e.grains.inv_inertia[i] = 0;
   }
   e.initialise();
   return e;
+}
+
+/// Grains in a large Lees-Edwards box of side `box` (zero shear), all mobile.
+inline dem::Engine<dem::LeesEdwardsBox> make_engine(const std::vector<GrainInit>& grains,
+                                                    const GrainParams& material, double dt_fraction,
+                                                    double box = 40, int threads = 1) {
+  return make_engine_in(dem::LeesEdwardsBox{box, box, 0, 0}, grains, material, dt_fraction, threads);
 }
 
 /// A loose random packing of the paper's polydispersity in a periodic box of side `side`, with

@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "dem/engine.h"
 #include "dem/periodic_x_box.h"
 #include "engine_fixture.h"
 
@@ -38,28 +37,14 @@ TEST_CASE("every touching pair is listed at every step, in a stream past fixed o
   const GrainParams material;  // the scene's defaults
   // a stream at U = 2 past immobile grains (walled flows: no streaming field), on 1 or 2 threads
   auto stream = [&](int threads) {
-    const auto init = test::random_gas(3, 30, 0.7, 0.3, true);
-    dem::Engine<dem::PeriodicXBox> e(threads);
-    e.law = dem::contact_law(material);
-    e.dt = 0.02 * dem::collision_time(e.law);
-    e.box = dem::PeriodicXBox{30, 30, 0};
-    e.sort_every_rebuilds = 0;
-    e.grains.resize(init.size());
+    auto init = test::random_gas(3, 30, 0.7, 0.3, true);
+    for (auto& g : init) g.vx += 2.0;
     const std::size_t obstacles = init.size() / 10;  // the last tenth stays where it is
-    e.mobile_count = init.size() - obstacles;
-    for (std::size_t i = 0; i < init.size(); ++i) {
-      e.grains.set_diameter(i, init[i].diameter);
-      e.grains.x[i] = init[i].x, e.grains.y[i] = init[i].y;
-      const bool mobile = i < e.mobile_count;
-      e.grains.vx[i] = mobile ? init[i].vx + 2.0 : 0.0, e.grains.vy[i] = mobile ? init[i].vy : 0.0;
-      e.grains.omega[i] = mobile ? init[i].omega : 0.0;
-      if (!mobile) e.grains.inv_mass[i] = 0, e.grains.inv_inertia[i] = 0;
-    }
-    e.initialise();
+    auto e = test::make_engine_in(dem::PeriodicXBox{30, 30, 0}, init, material, 0.02, threads,
+                                  init.size() - obstacles);
     int missing = 0, touching_steps = 0;
     for (int k = 0; k < 3000; ++k) {
       e.step();
-      for (std::size_t i = e.mobile(); i < e.grains.size(); ++i) e.grains.vx[i] = e.grains.vy[i] = 0;
       missing += unlisted_touching_pairs(e);
       touching_steps += e.contacts > 0;
     }
