@@ -46,6 +46,8 @@ add_test(NAME validation_walled_flows
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/validation/walled_flows.sh $<TARGET_FILE:nlgran>
                  ${PROJECT_SOURCE_DIR}/scenes/validation ${CMAKE_BINARY_DIR}/validation)
 set_tests_properties(validation_walled_flows PROPERTIES LABELS validation TIMEOUT 7200)
+# Its creep check judges profiles whose verdict is known.
+add_test(NAME walled_check COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_walled_check.py)
 
 # Every shipped scene is valid.
 add_test(NAME scenes_valid COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scenes_valid.sh $<TARGET_FILE:nlgran>
