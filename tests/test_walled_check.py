@@ -59,36 +59,44 @@ def strip(p, yv):
     return int(np.argmin(np.abs(p["y"] - yv)))
 
 
+def set_creep(p, k, I, err=None):
+    """Strip k creeps at I (with the stress: the sign of g opposite to that of sigma_xy)."""
+    p["I"][k], p["g"][k] = I, -np.sign(p["sxy"][k]) * I
+    if err is not None:
+        p["Ie"][k] = p["ge"][k] = err
+
+
+def rise(p, y_from, y_to, errors):
+    """The strip at y_to creeps `errors` errors of the difference above the strip at y_from."""
+    a, b = strip(p, y_from), strip(p, y_to)
+    set_creep(p, b, p["I"][a] + errors * np.hypot(p["Ie"][a], p["Ie"][b]))
+
+
 # 1. the creeping profiles pass
 expect("PF creep", pf_profile(), True, True)
 expect("PSG creep", psg_profile(), False, True)
 
-# 2. the two centre strips unresolved, the one nearer the centre higher by 3 errors (as a wandering
-#    plug makes it): nothing is compared between two unresolved strips
+# 2. the two centre strips unresolved, the one nearer the stress zero higher by just over 2
+#    errors (as a plug whose velocity maximum is off the stress zero makes it): nothing is compared
+#    between two unresolved strips
 p = pf_profile()
 a, b = strip(p, 22.5), strip(p, 21.5)
-p["I"][a], p["Ie"][a] = 0.0, 1.0e-5
-p["I"][b], p["Ie"][b] = 2.9e-5, 1.0e-5   # I/err = 2.9: unresolved
-p["g"][a], p["g"][b] = -p["I"][a], p["I"][b]
+set_creep(p, a, 0.0, 1.0e-5)
+set_creep(p, b, 2.9e-5, 1.0e-5)  # I/err = 2.9: unresolved
 assert p["I"][b] - p["I"][a] > 2 * np.hypot(p["Ie"][a], p["Ie"][b])  # a rise of 2.05 errors
 expect("PF unresolved centre pair out of order", p, True, True)
 
 # 3. a resolved rise of 3 errors between two sub-yield strips
 p = pf_profile()
-a, b = strip(p, 15.5), strip(p, 16.5)
-p["I"][b] = p["I"][a] + 3 * np.hypot(p["Ie"][a], p["Ie"][b])
-p["g"][b] = -np.sign(p["sxy"][b]) * p["I"][b]
+rise(p, 15.5, 16.5, 3)
 expect("PF resolved rise", p, True, False)
 
-# 4. a resolved bump beyond an unresolved strip: y = 20.5 unresolved, y = 21.5 (the centre side of it)
-#    at 3 errors above the last resolved strip before them (y = 19.5)
+# 4. a resolved bump beyond an unresolved strip: y = 18.5 unresolved, y = 19.5 (the centre side of it)
+#    at 3 errors above the last resolved strip before them (y = 17.5)
 p = pf_profile()
-r, u, k = strip(p, 19.5), strip(p, 20.5), strip(p, 21.5)
-p["I"][u], p["Ie"][u] = 1e-5, 1e-5
-p["Ie"][k] = 0.1 * p["I"][r]
-p["I"][k] = p["I"][r] + 3 * np.hypot(p["Ie"][r], p["Ie"][k])
-for j in (u, k):
-    p["g"][j] = -np.sign(p["sxy"][j]) * p["I"][j]
+set_creep(p, strip(p, 18.5), 1e-5, 1e-5)
+p["Ie"][strip(p, 19.5)] = 0.1 * p["I"][strip(p, 17.5)]
+rise(p, 17.5, 19.5, 3)
 expect("PF resolved bump beyond an unresolved strip", p, True, False)
 
 # 5. one strip shearing against the stress by 3 errors
@@ -106,9 +114,7 @@ expect("PF less than a decade", p, True, False)
 
 # 7. PSG: a resolved rise towards the bottom wall
 p = psg_profile()
-a, b = strip(p, 12.5), strip(p, 11.5)
-p["I"][b] = p["I"][a] + 3 * np.hypot(p["Ie"][a], p["Ie"][b])
-p["g"][b] = -np.sign(p["sxy"][b]) * p["I"][b]
+rise(p, 12.5, 11.5, 3)
 expect("PSG resolved rise", p, False, False)
 
 if failures:
