@@ -6,8 +6,12 @@ DEM: bisection on the layer's thickness H at each angle.
 A layer of thickness H (L = 16 d, k_n/(rho g d) = 20000, the study's grains) flows for 60 sqrt(d/g)
 at theta + 6 degrees (drive.start_angle), then is set to theta. It has stopped when its kinetic
 energy per grain has fallen below 1e-6 m g d (mean speed ~ 1e-3 sqrt(g d)) within 300 sqrt(d/g)
-of the switch; otherwise it flows. H_stop(theta) lies between the thickest stopped and the
-thinnest flowing layer: bisection over [2, 32] d to a bracket of 1 d (or the bound it passed).
+of the switch; otherwise it flows. Whether a layer near H_stop stops depends on its grains: at
+19 degrees and H = 13.25 d, 2 of 11 seeds stopped (3 of 11 with the engine before the walled flows'
+rebuild bound), and one seed's bisection gave 15.6 d in one version and 11.8 in another. So each
+thickness is run with SEEDS seeds and counts as stopped when most of them stop: H_stop(theta) is
+where half of the layers stop, between the thickest stopped and the thinnest flowing thickness of
+a bisection over [2, 32] d to a bracket of 1 d (or the bound it passed).
 
 Models: `nlgran predict` on the same layer's statics (mu = tan theta, sigma_yy = phi cos theta
 (H - y); the local law fitted to this material: jop, mu_s = 0.2641, mu_2 = 0.844, I_0 = 0.387; g = 0
@@ -35,6 +39,7 @@ import numpy as np
 START_EXTRA, START_TIME, TEST_TIME, THRESHOLD = 6.0, 60.0, 300.0, 1e-6
 RULE_TIME, RULE_WINDOW = 1500.0, 300.0
 H_LO, H_HI, BRACKET = 2.0, 32.0, 1.0
+SEEDS = 5  # per thickness; stopped when more than half stop
 
 
 def run_once(nlgran, scene, out):
@@ -44,13 +49,13 @@ def run_once(nlgran, scene, out):
     subprocess.run([nlgran, "run", scene, "-o", out, "--threads", "1", "--quiet"], check=True)
 
 
-def stopped(nlgran, work, theta, H):
-    name = f"ip-{theta:g}-{H:.3f}"
+def stopped_seed(nlgran, work, theta, H, seed):
+    name = f"ip-{theta:g}-{H:.3f}-s{seed}"
     scene = os.path.join(work, name + ".toml")
     with open(scene, "w") as f:
         f.write(f"""geometry = "inclined_plane"
 name = "{name}"
-seed = 1
+seed = {seed}
 [grains]
 stiffness = 20000.0
 [box]
@@ -77,9 +82,17 @@ msd_origins = 4
     mass = np.pi / 4 * (1 + 0.2 ** 2 / 3)  # mean disk mass, rho = 1
     end = ke[t > t[-1] - 10].mean() / mass
     flowing_start = ke[(t > START_TIME - 10) & (t < START_TIME)].mean() / mass
-    return end < THRESHOLD, {"H": H, "stopped": bool(end < THRESHOLD), "kinetic_energy_end": float(end),
-                             "kinetic_energy_at_start_angle": float(flowing_start), "grains": grains,
-                             "wall_seconds": round(wall, 1)}
+    return {"seed": seed, "stopped": bool(end < THRESHOLD), "kinetic_energy_end": float(end),
+            "kinetic_energy_at_start_angle": float(flowing_start), "grains": grains, "wall_seconds": round(wall, 1)}
+
+
+def stopped(nlgran, work, theta, H):
+    """Whether most of SEEDS layers of thickness H stop (run two at a time), and their records."""
+    with ThreadPoolExecutor(max_workers=2) as pool:
+        seeds = list(pool.map(lambda k: stopped_seed(nlgran, work, theta, H, k), range(1, SEEDS + 1)))
+    count = sum(r["stopped"] for r in seeds)
+    return 2 * count > SEEDS, {"H": H, "stopped": bool(2 * count > SEEDS), "stopped_seeds": count, "seeds": seeds,
+                               "wall_seconds": round(sum(r["wall_seconds"] for r in seeds), 1)}
 
 
 def h_stop(nlgran, work, theta):
@@ -164,8 +177,7 @@ def main():
     angles = [float(a) for a in sys.argv[3:]] or [19.0, 21.0, 24.0]
     work = os.path.join(out_dir, "runs")
     os.makedirs(work, exist_ok=True)
-    with ThreadPoolExecutor(max_workers=2) as pool:
-        results = list(pool.map(lambda a: h_stop(nlgran, work, a), angles))
+    results = [h_stop(nlgran, work, a) for a in angles]
     models = []
     for r in results:
         for model in ("ngf-dynamic", "gradient"):
@@ -183,7 +195,8 @@ def main():
     with open(os.path.join(out_dir, "hstop.json"), "w") as f:
         json.dump({"protocol": __doc__.split("usage:")[0].strip(), "angles": results, "models": models,
                    "flow_rule": {"beta": beta, "relative_rms": rms, "layers": rule}}, f, indent=1)
-    lines = ["| angle (deg) | H_stop (d) | stopped at | flowing at | runs | wall s |", "|---|---|---|---|---|---|"]
+    lines = [f"| angle (deg) | H_stop (d) | stopped at | flowing at | thicknesses (d): seeds stopped of {SEEDS} | wall s |",
+             "|---|---|---|---|---|---|"]
     for r in results:
         if "h_stop" in r:
             h = f"{r['h_stop']:.2f} ± {r['h_stop_err']:.2f}"
@@ -191,7 +204,8 @@ def main():
         else:
             h = f"< {r['h_stop_below']}" if "h_stop_below" in r else f"> {r['h_stop_above']}"
             s = f_ = "-"
-        lines.append(f"| {r['angle']:g} | {h} | {s} | {f_} | {len(r['runs'])} | "
+        tried = ", ".join(f"{x['H']:.2f}: {x['stopped_seeds']}" for x in sorted(r["runs"], key=lambda x: x["H"]))
+        lines.append(f"| {r['angle']:g} | {h} | {s} | {f_} | {tried} | "
                      f"{sum(x['wall_seconds'] for x in r['runs']):.0f} |")
     lines += ["", "| angle (deg) | DEM | ngf-dynamic A = 0.8 | gradient nu = 0.64 | ngf-dynamic A = 0.62 | gradient nu = 0.384 |",
               "|---|---|---|---|---|---|"]
