@@ -323,8 +323,14 @@ class Driver final : public Simulation {
     geometry_.start_drive(engine_, !given_configuration_);
     driving_ = true;
   }
+  /// Steps between two entries of the series: a whole number of sampling intervals (the series
+  /// are recorded at sample steps only), so that there are at most about 4000 and, on a long
+  /// measurement, at least about 2000. (Not a multiple, it recorded only where both met: the PF
+  /// H = 40 validation's 10000 t_i had 153 entries.)
   std::int64_t series_interval(std::int64_t meas_steps) const {
-    return std::max<std::int64_t>(measurement_ ? measurement_->sample_every() : 1, meas_steps / 4000);
+    const std::int64_t every = measurement_ ? measurement_->sample_every() : 1;
+    const std::int64_t wanted = std::max<std::int64_t>(1, meas_steps / 4000);
+    return every * ((wanted + every - 1) / every);
   }
   /// The strips, the measurement and the MSD frame's reference extent, at the measurement start.
   void begin_measurement(std::int64_t meas_steps, std::size_t n) {

@@ -187,6 +187,23 @@ TEST_CASE("a short run produces every profile with error bars and counts", "[pla
   }
 }
 
+TEST_CASE("a long measurement's series have 2000-4000 evenly spaced entries", "[plane-shear][series]") {
+  // 450 t_i: more than 4000 sampling intervals of 0.1 t_i, so the series take every few samples
+  auto scene = small_scene(3);
+  scene.box.height = scene.box.length = 10;
+  scene.run.warmup = 1;
+  scene.run.duration = 450;
+  const auto data = nlgran::dem::make_simulation(scene, 1)->run();
+  const auto& t = data.series.at("t");
+  INFO(t.size() << " entries");
+  CHECK(t.size() >= 2000);
+  CHECK(t.size() <= 4001);
+  REQUIRE(t.size() > 2);
+  const double spacing = t[1] - t[0];
+  for (std::size_t k = 2; k < t.size(); ++k) REQUIRE(t[k] - t[k - 1] == Approx(spacing).epsilon(1e-9));
+  CHECK(t.back() - t.front() > 0.99 * scene.run.duration - spacing);
+}
+
 TEST_CASE("large per-grain arrays start in different cache sets of a page, line aligned, small ones line aligned, "
           "each 4 KiB from any other",
           "[engine][allocator]") {
