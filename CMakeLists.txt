@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(nlgran VERSION 0.2.4 LANGUAGES C CXX)   # C: FindHDF5 compiles a C probe
+project(nlgran VERSION 0.2.5 LANGUAGES C CXX)   # C: FindHDF5 compiles a C probe
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
