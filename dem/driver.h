@@ -328,7 +328,7 @@ class Driver final : public Simulation {
   /// measurement, at least about 2000. (Not a multiple, it recorded only where both met: the PF
   /// H = 40 validation's 10000 t_i had 153 entries.)
   std::int64_t series_interval(std::int64_t meas_steps) const {
-    const std::int64_t every = measurement_ ? measurement_->sample_every() : 1;
+    const std::int64_t every = measurement_->sample_every();  // begin_measurement made it
     const std::int64_t wanted = std::max<std::int64_t>(1, meas_steps / 4000);
     return every * ((wanted + every - 1) / every);
   }

@@ -95,7 +95,8 @@ add_test(NAME contact_laws_mu COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/contact_laws_m
 set_tests_properties(contact_laws_mu PROPERTIES TIMEOUT 600)
 
 # Inclined plane: H_stop(theta) by DEM (bisection on H) and by ngf-dynamic and gradient, and
-# Pouliquen's flow rule of thicker layers (35 core-minutes: 18 of bisection, 5 seeds per thickness, 17 of flow-rule runs):
+# Pouliquen's flow rule of thicker layers (28-35 core-minutes measured: 18 of bisection, 5 seeds per
+# thickness, 10-17 of flow-rule runs, the larger numbers on cores shared with other runs):
 # ctest -L validation
 add_test(NAME validation_inclined_plane
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/validation/inclined_hstop.py $<TARGET_FILE:nlgran>

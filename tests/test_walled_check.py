@@ -41,13 +41,8 @@ def psg_profile():
     return dict(y=y, mu=mu, I=I, Ie=Ie, g=-np.sign(sxy) * I, ge=Ie.copy(), sxy=sxy)
 
 
-def verdict(p, poiseuille):
-    ok, report = creep_check(p["y"], p["mu"], p["I"], p["Ie"], p["g"], p["ge"], p["sxy"], MU_S, poiseuille)
-    return ok, report
-
-
 def expect(name, p, poiseuille, want):
-    ok, report = verdict(p, poiseuille)
+    ok, report = creep_check(p["y"], p["mu"], p["I"], p["Ie"], p["g"], p["ge"], p["sxy"], MU_S, poiseuille)
     status = "as expected" if ok == want else "WRONG"
     print(f"{name}: {'passes' if ok else 'fails'} ({status})")
     if ok != want:

@@ -91,8 +91,9 @@ def stopped(nlgran, work, theta, H):
     with ThreadPoolExecutor(max_workers=2) as pool:
         seeds = list(pool.map(lambda k: stopped_seed(nlgran, work, theta, H, k), range(1, SEEDS + 1)))
     count = sum(r["stopped"] for r in seeds)
-    return 2 * count > SEEDS, {"H": H, "stopped": bool(2 * count > SEEDS), "stopped_seeds": count, "seeds": seeds,
-                               "wall_seconds": round(sum(r["wall_seconds"] for r in seeds), 1)}
+    most = 2 * count > SEEDS
+    return most, {"H": H, "stopped": most, "stopped_seeds": count, "seeds": seeds,
+                  "wall_seconds": round(sum(r["wall_seconds"] for r in seeds), 1)}
 
 
 def h_stop(nlgran, work, theta):

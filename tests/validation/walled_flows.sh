@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Validation (ctest -L validation) of the walled engine: the study's PSG H = 30 and
-# PF H = 40 flows (scenes/validation/psg-H30-v0.316.toml, pf-H40-G0.036.toml; about 11 and 9
-# minutes on one core). Checks (walled_check.py) that the sub-yield layers creep and that the
+# PF H = 40 flows (scenes/validation/psg-H30-v0.316.toml, pf-H40-G0.036.toml; PSG about 9-12
+# minutes on one core, PF 399 s on two threads with its warm-up of 3000 t_i, measured). Checks (walled_check.py) that the sub-yield layers creep and that the
 # shear rate is resolved there: no strip shears against the stress, I falls away from the driving
 # wall(s) within errors, and at least one decade of significant (I/err >= 3) creep below yield.
 # Prints per strip I, D, caging, D/(d^2 shear rate) and the
