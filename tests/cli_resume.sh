@@ -10,10 +10,14 @@ trap 'rm -rf "$work"' EXIT
 fail=0
 for scene in psg_resume ps_resume; do
   "$nlgran" run "$data/$scene.toml" -o "$work/$scene-full.h5" --quiet --threads 1 2>/dev/null || { echo "FAIL $scene: full run"; fail=1; continue; }
-  "$nlgran" run "$data/$scene.toml" -o "$work/$scene.h5" --quiet --threads 1 --progress-fd 3 2>"$work/err" 3>"$work/progress" &
+  # each run its own progress file: with one shared file the wait below could read the previous
+  # scene's lines before this run's redirection emptied it, and stop the run before its SIGINT
+  # handler was set (SIGINT is ignored in a background job of a script): the run then finished
+  progress="$work/$scene.progress"
+  "$nlgran" run "$data/$scene.toml" -o "$work/$scene.h5" --quiet --threads 1 --progress-fd 3 2>"$work/err" 3>"$progress" &
   pid=$!
   # stop it once it reports the measurement (a fixed 2 s sleep raced a run that took 2 s)
-  for _ in $(seq 600); do grep -q " measurement$" "$work/progress" && break; sleep 0.1; done
+  for _ in $(seq 600); do grep -q " measurement$" "$progress" 2>/dev/null && break; sleep 0.1; done
   kill -INT $pid
   wait $pid
   rc=$?
