@@ -9,8 +9,8 @@ do for [format in "png pdf"] {
   set xlabel 't |shear rate| (strain)'
   set ylabel 'MSD / d^2'
   set cbrange [0:0.6]
-  set palette defined (0 '#404040', 0.26620161 '#d9d9d9', 0.26630161 '#2ca02c', 0.6 '#1f3fb4')
-  set cblabel 'mu (grey: < mu_s = 0.266)'
+  set palette defined (0 '#404040', 0.2644751 '#d9d9d9', 0.2645751 '#2ca02c', 0.6 '#1f3fb4')
+  set cblabel 'mu (grey: < mu_s = 0.264)' noenhanced
   set arrow from 0.1, graph 0 to 0.1, graph 1 nohead dt 2 lc rgb 'black'
   set arrow from graph 0, first 0.01 to graph 1, first 0.01 nohead dt 3 lc rgb 'black'
   set label 'the study: onset at t shear rate ~ 0.1, MSD ~ 0.01 d^2' at graph 0.02, graph 0.95
