@@ -250,7 +250,10 @@ TEST_CASE("the force pass's two loops give bit for bit the same run, and so does
         CHECK(a.fy == b.fy);
         CHECK(a.torque == b.torque);
         CHECK(by_row.list.tangential_displacement == e->list.tangential_displacement);
+        CHECK(by_row.contact_stress_xx == e->contact_stress_xx);
         CHECK(by_row.contact_stress_xy == e->contact_stress_xy);
+        CHECK(by_row.contact_stress_yy == e->contact_stress_yy);
+        CHECK(by_row.kinetic_yy == e->kinetic_yy);
       }
     }
 }
