@@ -48,6 +48,8 @@ add_test(NAME validation_walled_flows
 set_tests_properties(validation_walled_flows PROPERTIES LABELS validation TIMEOUT 7200)
 # Its creep check judges profiles whose verdict is known.
 add_test(NAME walled_check COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_walled_check.py)
+# The inclined plane's logistic fit of H_stop on outcomes drawn from a known law.
+add_test(NAME inclined_hstop_fit COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_inclined_hstop.py)
 
 # Every shipped scene is valid.
 add_test(NAME scenes_valid COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scenes_valid.sh $<TARGET_FILE:nlgran>

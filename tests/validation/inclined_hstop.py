@@ -11,7 +11,10 @@ of the switch; otherwise it flows. Whether a layer near H_stop stops depends on 
 rebuild bound), and one seed's bisection gave 15.6 d in one version and 11.8 in another. So each
 thickness is run with SEEDS seeds and counts as stopped when most of them stop: H_stop(theta) is
 where half of the layers stop, between the thickest stopped and the thinnest flowing thickness of
-a bisection over [2, 32] d to a bracket of 1 d (or the bound it passed).
+a bisection over [2, 32] d to a bracket of 1 d (or the bound it passed). As a check on the
+bracket, a logistic law P(stop | H) = 1 / (1 + exp((H - H_50) / w)) is fitted by maximum
+likelihood to every seed of every thickness tried (logistic_h_stop): H_50 with its 68% interval
+(where the profile log-likelihood is within 1/2 of its maximum) and the width w.
 
 Models: `nlgran predict` on the same layer's statics (mu = tan theta, sigma_yy = phi cos theta
 (H - y); the local law fitted to this material: jop, mu_s = 0.2641, mu_2 = 0.844, I_0 = 0.387; g = 0
@@ -94,6 +97,28 @@ def stopped(nlgran, work, theta, H):
     most = 2 * count > SEEDS
     return most, {"H": H, "stopped": most, "stopped_seeds": count, "seeds": seeds,
                   "wall_seconds": round(sum(r["wall_seconds"] for r in seeds), 1)}
+
+
+def logistic_h_stop(H, stopped, seeds):
+    """Maximum-likelihood fit of P(stop | H) = 1 / (1 + exp((H - H_50) / w)) to `stopped` of
+    `seeds` layers at each thickness H: {"h50", "width", "h50_lo", "h50_hi"} (68% interval of H_50
+    from the profile log-likelihood), or None without a thickness where some stop and a thicker
+    one where some flow. On a grid (H_50 every 0.005 d over the thicknesses tried, w log-spaced
+    over 0.01-10 d), so that it needs numpy only and has no starting point to depend on."""
+    H, k, n = (np.asarray(v, dtype=float) for v in (H, stopped, seeds))
+    if not (k > 0).any() or not (k < n).any():
+        return None
+    h50 = np.arange(H.min(), H.max() + 0.0025, 0.005)
+    width = np.geomspace(0.01, 10.0, 400)
+    profile, best_width = np.empty(len(h50)), np.empty(len(h50))
+    for a, h in enumerate(h50):  # one H_50 at a time: the whole grid at once would take ~1 GB
+        z = (H[None, :] - h) / width[:, None]
+        loglik = (k * -np.logaddexp(0.0, z) + (n - k) * (z - np.logaddexp(0.0, z))).sum(axis=1)
+        profile[a], best_width[a] = loglik.max(), width[np.argmax(loglik)]
+    best = int(np.argmax(profile))
+    inside = h50[profile >= profile[best] - 0.5]
+    return {"h50": float(h50[best]), "width": float(best_width[best]),
+            "h50_lo": float(inside.min()), "h50_hi": float(inside.max())}
 
 
 def h_stop(nlgran, work, theta):
@@ -179,6 +204,9 @@ def main():
     work = os.path.join(out_dir, "runs")
     os.makedirs(work, exist_ok=True)
     results = [h_stop(nlgran, work, a) for a in angles]
+    for r in results:
+        r["logistic"] = logistic_h_stop([x["H"] for x in r["runs"]], [x["stopped_seeds"] for x in r["runs"]],
+                                        [len(x["seeds"]) for x in r["runs"]])
     models = []
     for r in results:
         for model in ("ngf-dynamic", "gradient"):
@@ -196,8 +224,8 @@ def main():
     with open(os.path.join(out_dir, "hstop.json"), "w") as f:
         json.dump({"protocol": __doc__.split("usage:")[0].strip(), "angles": results, "models": models,
                    "flow_rule": {"beta": beta, "relative_rms": rms, "layers": rule}}, f, indent=1)
-    lines = [f"| angle (deg) | H_stop (d) | stopped at | flowing at | thicknesses (d): seeds stopped of {SEEDS} | wall s |",
-             "|---|---|---|---|---|---|"]
+    lines = [f"| angle (deg) | H_stop (d) | stopped at | flowing at | logistic fit: H_50 [68%], width (d) | thicknesses (d): seeds stopped of {SEEDS} | wall s |",
+             "|---|---|---|---|---|---|---|"]
     for r in results:
         if "h_stop" in r:
             h = f"{r['h_stop']:.2f} ± {r['h_stop_err']:.2f}"
@@ -206,7 +234,9 @@ def main():
             h = f"< {r['h_stop_below']}" if "h_stop_below" in r else f"> {r['h_stop_above']}"
             s = f_ = "-"
         tried = ", ".join(f"{x['H']:.2f}: {x['stopped_seeds']}" for x in sorted(r["runs"], key=lambda x: x["H"]))
-        lines.append(f"| {r['angle']:g} | {h} | {s} | {f_} | {tried} | "
+        fit = r["logistic"]
+        fit = f"{fit['h50']:.2f} [{fit['h50_lo']:.2f}, {fit['h50_hi']:.2f}], {fit['width']:.2f}" if fit else "-"
+        lines.append(f"| {r['angle']:g} | {h} | {s} | {f_} | {fit} | {tried} | "
                      f"{sum(x['wall_seconds'] for x in r['runs']):.0f} |")
     lines += ["", "| angle (deg) | DEM | ngf-dynamic A = 0.8 | gradient nu = 0.64 | ngf-dynamic A = 0.62 | gradient nu = 0.384 |",
               "|---|---|---|---|---|---|"]
