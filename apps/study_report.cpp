@@ -259,7 +259,8 @@ void draw_figures(Figures& F, const StudyResult& r) {
     const auto& A = r.scaling_pooled.A_s;
     const auto& Bf = r.scaling_pooled.B_s;
     std::string body = "  set logscale xy\n  set xlabel 'x = |mu - mu_0| |y - y_0| / d'\n  set ylabel 'I / |mu - mu_0|'\n"
-                       "  set key outside right\n  set samples 400\n  F(x, A, B) = A / (x**2 + B * sqrt(x))\n  plot " +
+                       // the collapse falls from the top left to the bottom right: the bottom left is empty
+                       "  set key inside bottom left\n  set samples 400\n  F(x, A, B) = A / (x**2 + B * sqrt(x))\n  plot " +
                        flow_clauses(r, "fig4c_collapse.dat", "1:2:3", "yerrorbars");
     if (A.ok)
       body += ", \\\n    [1e-3:10] F(x, " + dat(A.value) + ", " + dat(Bf.value) + ") lw 2 lc rgb 'black' title 'F_- fitted on all flows: A_s = " +

@@ -8,7 +8,7 @@ do for [format in "png pdf"] {
   set logscale xy
   set xlabel 'x = |mu - mu_0| |y - y_0| / d'
   set ylabel 'I / |mu - mu_0|'
-  set key outside right
+  set key inside bottom left
   set samples 400
   F(x, A, B) = A / (x**2 + B * sqrt(x))
   plot 'fig4c_collapse.dat' index 0 using 1:2:3 with yerrorbars pt 7 ps 0.9 lc rgb '#1f77b4' title 'ip-H20-22deg', \
