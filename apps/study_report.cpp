@@ -336,8 +336,24 @@ void draw_figures(Figures& F, const StudyResult& r) {
         d << "\n\n";
       }
     F.data("ngf_fluidity_residual.dat", d.str());
-    std::string body = "  set xlabel '|mu - mu_s| (1 - g_loc / g)'\n  set ylabel 'd^2 g″ / g (measured g = |shear rate| / mu)'\n"
-                       "  set key outside right\n  set xzeroaxis\n  set yzeroaxis\n  plot " +
+    // g'' / g of the strips where g is near zero (a plug's centre) is noise many times the rest:
+    // the y range spans the central 96% of the points (and 0), widened by half, and the title
+    // says how many points fall outside it
+    std::vector<double> ys;
+    for (const auto& q : r.fluidity)
+      if (std::isfinite(q.drive) && std::isfinite(q.curvature)) ys.push_back(q.curvature);
+    std::string range;
+    if (ys.size() >= 20) {
+      std::sort(ys.begin(), ys.end());
+      const double lo = ys[ys.size() / 50], hi = ys[ys.size() - 1 - ys.size() / 50], pad = 0.5 * (hi - lo);
+      const double y_min = std::min(0.0, lo - pad), y_max = std::max(0.0, hi + pad);
+      const auto outside = std::count_if(ys.begin(), ys.end(), [&](double v) { return v < y_min || v > y_max; });
+      if (hi > lo && outside > 0)
+        range = "  set yrange [" + dat(y_min) + ":" + dat(y_max) + "]\n  set title '" + std::to_string(outside) + " of " +
+                std::to_string(ys.size()) + " points lie beyond the y range'\n";
+    }
+    std::string body = "  set xlabel '|mu - mu_s| (1 - g_loc / g)'\n  set ylabel 'd^2 g″ / g (measured g = |shear rate| / mu)'\n" + range +
+                       "  set key inside top left\n  set xzeroaxis\n  set yzeroaxis\n  plot " +
                        flow_clauses(r, "ngf_fluidity_residual.dat", "1:2");
     for (const auto& f : r.pooled_fits)
       if (f.key == "A" && f.fit.ok)

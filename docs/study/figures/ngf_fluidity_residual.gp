@@ -7,7 +7,9 @@ do for [format in "png pdf"] {
   set key noautotitle
   set xlabel '|mu - mu_s| (1 - g_loc / g)'
   set ylabel 'd^2 g″ / g (measured g = |shear rate| / mu)'
-  set key outside right
+  set yrange [-2.7516277:4.8939745]
+  set title '6 of 382 points lie beyond the y range'
+  set key inside top left
   set xzeroaxis
   set yzeroaxis
   plot 'ngf_fluidity_residual.dat' index 0 using 1:2 with points pt 7 ps 0.9 lc rgb '#1f77b4' title 'ip-H20-22deg', \
