@@ -536,6 +536,16 @@ StudyOutput write_study(const std::string& dir, const StudyResult& r, const std:
     }
     md << " |\n";
   }
+  // A prediction that is not a flowing steady state (a model that arrests, a solve that failed)
+  // explains a score a reader would otherwise take for a bad fit.
+  std::ostringstream unusual;
+  for (const auto& f : r.flows)
+    for (const auto* list : {&f.compare.scores, &f.compare.fitted_scores, &f.left_out_scores})
+      for (const auto& s : *list)
+        if (s.status.rfind("ok", 0) != 0 || s.status.find("decayed") != std::string::npos)
+          unusual << "- " << s.model << " on " << f.name << ": " << s.status << "\n";
+  if (!unusual.str().empty())
+    md << "\nPredictions that are not a flowing steady state (the scores above include them):\n\n" << unusual.str();
   std::vector<std::string> beat_names;
   for (const auto& b : r.beats)
     if (std::find(beat_names.begin(), beat_names.end(), b.x) == beat_names.end()) beat_names.push_back(b.x);
