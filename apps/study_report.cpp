@@ -12,6 +12,7 @@
 #include "apps/report_writer.h"
 #include "continuum/model.h"
 #include "continuum/predict.h"
+#include "continuum/reaction_diffusion.h"
 #include "core/atomic_file.h"
 #include "core/json_writer.h"
 #include "core/run_file.h"
@@ -542,7 +543,7 @@ StudyOutput write_study(const std::string& dir, const StudyResult& r, const std:
   for (const auto& f : r.flows)
     for (const auto* list : {&f.compare.scores, &f.compare.fitted_scores, &f.left_out_scores})
       for (const auto& s : *list)
-        if (s.status.rfind("ok", 0) != 0 || s.status.find("decayed") != std::string::npos)
+        if (s.status.rfind("ok", 0) != 0 || s.status == continuum::kDecayedStatus)
           unusual << "- " << s.model << " on " << f.name << ": " << s.status << "\n";
   if (!unusual.str().empty())
     md << "\nPredictions that are not a flowing steady state (the scores above include them):\n\n" << unusual.str();
