@@ -8,6 +8,9 @@
 // into a cell K times as long and as high (a periodic packing tiles into a periodic packing; the
 // affine profile of the big cell added), started there (start_from: no packing or compaction of
 // the big cell), warmed up and timed instead: K = 17 on H = 60 gives 1.04e6 grains.
+// --tiles-x C (with --tiles K): C columns of K rows of tiles instead (a cell C times as long and K
+// times as high): the same grain count in a box of another aspect (C = 4, K = 72: 1.04e6 grains,
+// with cell rows as long as at 57.8k grains).
 // --kernel auto|row|block: the force pass's loop (dem/force_loop.h): auto (the default) times both
 // after every list build and keeps the faster, as every run does; row or block forces one, from
 // the warm-up on (what each loop costs at a size).
@@ -34,7 +37,7 @@ int main(int argc, char** argv) {
   double height = 60, inertial = 0.01;
   int threads = 1, repeats = 5;
   long steps = 20000, warm = 5000;
-  int tiles = 1;
+  int tiles = 1, tiles_x = 0;  // tiles_x: columns of tiles (0: as many as rows)
   std::optional<nlgran::dem::ForceKernel> kernel;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string k = argv[i];
@@ -46,6 +49,7 @@ int main(int argc, char** argv) {
     else if (k == "--warmup-steps") warm = std::atol(v);
     else if (k == "--inertial-number") inertial = std::atof(v);
     else if (k == "--tiles") tiles = std::atoi(v);
+    else if (k == "--tiles-x") tiles_x = std::atoi(v);
     else if (k == "--kernel") {
       const std::string name = v;
       if (name == "row") kernel = nlgran::dem::ForceKernel::by_row;
@@ -85,13 +89,14 @@ int main(int argc, char** argv) {
   const auto rebuilds_compaction = sim->counters().rebuilds;
   std::printf("set-up: packing %.3f s, packing + compaction %.3f s (%lld list builds)\n", packing_seconds,
               prepare_seconds, static_cast<long long>(rebuilds_compaction));
-  if (tiles > 1) {
+  if (tiles_x <= 0) tiles_x = tiles;
+  if (tiles > 1 || tiles_x > 1) {
     const nlgran::dem::Grains& g = sim->grains();
     const double L = scene.box.length, H = sim->extent(), rate = inertial;
     nlgran::dem::Configuration c;
     c.source = "the tiled bench cell";
-    c.length = L * tiles, c.height = H * tiles;
-    for (int a = 0; a < tiles; ++a)
+    c.length = L * tiles_x, c.height = H * tiles;
+    for (int a = 0; a < tiles_x; ++a)
       for (int b = 0; b < tiles; ++b)
         for (std::size_t i = 0; i < g.size(); ++i) {
           const double y = g.y[i] + b * H;
@@ -104,7 +109,7 @@ int main(int argc, char** argv) {
     big.box.length = c.length, big.box.height = c.height;
     sim = nlgran::dem::make_simulation(big, threads);
     sim->start_from(c);
-    std::printf("tiled %d x %d: %zu grains\n", tiles, tiles, c.size());
+    std::printf("tiled %d x %d (columns x rows): %zu grains\n", tiles_x, tiles, c.size());
   }
   sim->set_force_loop(kernel);
   sim->drive_steps(warm);
