@@ -102,8 +102,9 @@ def stopped(nlgran, work, theta, H):
 def logistic_h_stop(H, stopped, seeds):
     """Maximum-likelihood fit of P(stop | H) = 1 / (1 + exp((H - H_50) / w)) to `stopped` of
     `seeds` layers at each thickness H: {"h50", "width", "h50_lo", "h50_hi"} (68% interval of H_50
-    from the profile log-likelihood), or None unless some layer stops and some layer flows. On a grid (H_50 every 0.005 d over the thicknesses tried, w log-spaced
-    over 0.01-10 d), so that it needs numpy only and has no starting point to depend on."""
+    from the profile log-likelihood), or None unless some layer stops and some layer flows. On a
+    grid (H_50 every 0.005 d over the thicknesses tried, w log-spaced over 0.01-10 d), so that it
+    needs numpy only and has no starting point to depend on."""
     H, k, n = (np.asarray(v, dtype=float) for v in (H, stopped, seeds))
     if not (k > 0).any() or not (k < n).any():
         return None
