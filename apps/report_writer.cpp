@@ -36,7 +36,7 @@ void json_score(JsonWriter& j, const compare::ModelScore& s) {
   j.value("mode", s.mode);
   json_rms(j, "I", s.I);
   json_rms(j, "D", s.D);
-  j.value("zero_strips", (long long)s.zero_strips);
+  j.value("zero_strips", (long long)std::max(s.I.zero_strips, s.D.zero_strips));
   j.value("runtime_seconds", s.runtime_seconds);
   j.value("status", s.status);
   j.end_object();

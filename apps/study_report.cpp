@@ -12,7 +12,6 @@
 #include "apps/report_writer.h"
 #include "continuum/model.h"
 #include "continuum/predict.h"
-#include "continuum/reaction_diffusion.h"
 #include "core/atomic_file.h"
 #include "core/json_writer.h"
 #include "core/run_file.h"
@@ -537,13 +536,13 @@ StudyOutput write_study(const std::string& dir, const StudyResult& r, const std:
     }
     md << " |\n";
   }
-  // A prediction that is not a flowing steady state (a model that arrests, a solve that failed)
-  // explains a score a reader would otherwise take for a bad fit.
+  // A prediction that is not a flowing steady state (a model that arrests, a field that decays, a
+  // solve that failed) explains a score a reader would otherwise take for a bad fit.
   std::ostringstream unusual;
   for (const auto& f : r.flows)
     for (const auto* list : {&f.compare.scores, &f.compare.fitted_scores, &f.left_out_scores})
       for (const auto& s : *list)
-        if (s.status.rfind("ok", 0) != 0 || s.status == continuum::kDecayedStatus)
+        if (!compare::flowing_steady_state(s))
           unusual << "- " << s.model << " on " << f.name << ": " << s.status << "\n";
   if (!unusual.str().empty())
     md << "\nPredictions that are not a flowing steady state (the scores above include them):\n\n" << unusual.str();

@@ -24,7 +24,7 @@ double model_at(const std::vector<double>& y, const std::vector<double>& v, doub
 }
 
 LogRms log_rms(const ProfileTable& dem, const std::string& name, const std::vector<double>& model,
-               const ScoreOptions& o, int* zero_strips) {
+               const ScoreOptions& o) {
   if (!dem.columns.count(name)) throw std::invalid_argument("missing dataset /profiles/" + name);
   if (!dem.columns.count("mu")) throw std::invalid_argument("missing dataset /profiles/mu");
   const auto& c = dem.columns.at(name);
@@ -47,8 +47,7 @@ LogRms log_rms(const ProfileTable& dem, const std::string& name, const std::vect
   }
   const double nan = std::numeric_limits<double>::quiet_NaN();
   auto rms = [&](int s) { return wsum[s] > 0 ? std::sqrt(sum[s] / wsum[s]) : nan; };
-  if (zero_strips) *zero_strips = zeros;
-  return {rms(0), rms(1), rms(2), count[0], count[1], count[2]};
+  return {rms(0), rms(1), rms(2), count[0], count[1], count[2], zeros};
 }
 
 ModelScore score_model(const ProfileTable& dem, const ModelPrediction& m, const ScoreOptions& o) {
@@ -63,11 +62,13 @@ ModelScore score_model(const ProfileTable& dem, const ModelPrediction& m, const 
     I.push_back(model_at(m.y, m.inertial_number, dem.y[k]));
     D.push_back(model_at(m.y, m.diffusivity, dem.y[k]));
   }
-  int zi = 0, zd = 0;
-  s.I = log_rms(dem, "inertial_number", I, o, &zi);
-  s.D = log_rms(dem, "diffusivity", D, o, &zd);
-  s.zero_strips = std::max(zi, zd);
+  s.I = log_rms(dem, "inertial_number", I, o);
+  s.D = log_rms(dem, "diffusivity", D, o);
   return s;
+}
+
+bool flowing_steady_state(const ModelScore& s) {
+  return s.status.rfind("ok", 0) == 0 && s.I.zero_strips < s.I.strips;
 }
 
 }  // namespace nlgran::compare

@@ -25,14 +25,19 @@ struct ScoreOptions {
 struct LogRms {
   double all = 0, below = 0, above = 0;  ///< NaN where no strip was scored
   int strips = 0, strips_below = 0, strips_above = 0;
+  int zero_strips = 0;  ///< of `strips`: where the model gives no flow (<= 0 or not finite)
 };
 
 struct ModelScore {
   std::string model, mode, status;
   LogRms I, D;
-  int zero_strips = 0;
   double runtime_seconds = 0;
 };
+
+/// A flowing steady state: the solve ended well (its status starts with "ok") and the model's I is
+/// positive on at least one scored strip where the DEM flows. False for a model that arrests, a
+/// field that decays to u = 0, a failed or unconverged solve, whatever its status says.
+bool flowing_steady_state(const ModelScore& score);
 
 /// The strips scored (indices into the run's profiles).
 std::vector<std::size_t> scored_strips(const ProfileTable& dem, const ScoreOptions& options);
@@ -42,7 +47,7 @@ double model_at(const std::vector<double>& y, const std::vector<double>& value, 
 
 /// Weighted log-RMS of `model_value(strip)` against the DEM column `name` (with `name`_err).
 LogRms log_rms(const ProfileTable& dem, const std::string& name, const std::vector<double>& model_at_strips,
-               const ScoreOptions& options, int* zero_strips = nullptr);
+               const ScoreOptions& options);
 
 ModelScore score_model(const ProfileTable& dem, const ModelPrediction& model, const ScoreOptions& options);
 

@@ -178,7 +178,7 @@ FieldSolve march(const ReactionDiffusion& problem, const std::vector<double>& u_
       if (*std::max_element(yp, yp + n) < 1e-12 * u_ref) {  // the flow has died out: u = 0
         std::fill(yp, yp + n, 0.0);
         out.converged = true;
-        out.status = kDecayedStatus;
+        out.status = "ok (decayed to u = 0)";
         break;
       }
       if (flag == CV_TSTOP_RETURN || t >= opt.max_time) break;

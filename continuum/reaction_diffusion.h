@@ -30,10 +30,6 @@ struct ReactionDiffusionOptions {
   long max_steps = 200000;
 };
 
-/// FieldSolve::status of a march that ended because the field died out everywhere (u = 0: the model
-/// predicts no flow), a converged steady state all the same.
-inline constexpr const char* kDecayedStatus = "ok (decayed to u = 0)";
-
 struct FieldSolve {
   std::vector<double> u;
   std::string status = "ok";

@@ -1,6 +1,7 @@
 // compare on a synthetic run generated from a model with noise: the fitted A (ngf) and nu
-// (gradient) are recovered within 5% and the generating model scores best; a missing dataset is
-// one clear error.
+// (gradient) are recovered within 5% and the generating model scores best; a score counts the
+// strips where a model gives no flow and tells a flowing steady state from an arrested or failed
+// one; a missing dataset is one clear error.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -8,6 +9,7 @@
 #include <string>
 
 #include "compare/compare_run.h"
+#include "compare/score.h"
 #include "continuum/predict.h"
 #include "continuum/scaling_model.h"
 #include "synthetic_run.h"
@@ -59,4 +61,41 @@ TEST_CASE("compare names a missing dataset", "[compare]") {
   run.profiles.columns.erase("diffusivity");
   const Scene scene = psg_scene(0.8);
   CHECK_THROWS_WITH(compare::compare_run(run, scene, {"ngf"}, false, 100), "missing dataset /profiles/diffusivity");
+}
+
+TEST_CASE("a score counts the strips where the model gives no flow", "[compare]") {
+  const Scene scene = psg_scene(0.5);
+  const RunData run = synthetic_psg_run(scene, "ngf", 3);  // I > 0 on every strip
+  compare::ScoreOptions o;
+  o.mu_s = scene.model.mu_s;
+  const auto strips = compare::scored_strips(run.profiles, o);
+
+  // The local law stops below yield: its zero strips are the scored strips where its own mu (its
+  // wall stress matches the wall velocity, so not quite the DEM's) is below mu_s.
+  const ModelPrediction law = continuum::predict_from_scene("local", scene, 3000);
+  int below = 0;
+  for (std::size_t k : strips) below += compare::model_at(law.y, law.mu, run.profiles.y[k]) < o.mu_s;
+  REQUIRE(below > 0);
+  REQUIRE(below < int(strips.size()));
+  const auto local = compare::score_model(run.profiles, law, o);
+  CHECK(local.I.strips == int(strips.size()));
+  CHECK(local.I.zero_strips == below);
+  CHECK(compare::flowing_steady_state(local));
+  // The generating model flows on every strip.
+  ModelPrediction ngf = continuum::predict_from_scene("ngf", scene, 3000);
+  const auto flowing = compare::score_model(run.profiles, ngf, o);
+  CHECK(flowing.I.zero_strips == 0);
+  CHECK(flowing.D.zero_strips == 0);
+  CHECK(compare::flowing_steady_state(flowing));
+  // Arrested (I = D = 0 everywhere) with an "ok" status: not a flowing steady state.
+  ModelPrediction arrested = ngf;
+  for (auto* v : {&arrested.inertial_number, &arrested.diffusivity}) std::fill(v->begin(), v->end(), 0.0);
+  arrested.status = "ok (no flow)";
+  const auto stopped = compare::score_model(run.profiles, arrested, o);
+  CHECK(stopped.I.zero_strips == int(strips.size()));
+  CHECK(stopped.D.zero_strips == int(strips.size()));
+  CHECK_FALSE(compare::flowing_steady_state(stopped));
+  // A failed solve is not one either, whatever its profile.
+  ngf.status = "not steady by t = max_time";
+  CHECK_FALSE(compare::flowing_steady_state(compare::score_model(run.profiles, ngf, o)));
 }
