@@ -68,7 +68,8 @@ ModelScore score_model(const ProfileTable& dem, const ModelPrediction& m, const 
 }
 
 bool flowing_steady_state(const ModelScore& s) {
-  return s.status.rfind("ok", 0) == 0 && s.I.zero_strips < s.I.strips;
+  const bool arrested = s.I.strips > 0 && s.I.zero_strips == s.I.strips;
+  return s.status.rfind("ok", 0) == 0 && !arrested;
 }
 
 }  // namespace nlgran::compare

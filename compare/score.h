@@ -34,9 +34,10 @@ struct ModelScore {
   double runtime_seconds = 0;
 };
 
-/// A flowing steady state: the solve ended well (its status starts with "ok") and the model's I is
-/// positive on at least one scored strip where the DEM flows. False for a model that arrests, a
-/// field that decays to u = 0, a failed or unconverged solve, whatever its status says.
+/// A flowing steady state: the solve ended well (its status starts with "ok") and the model does
+/// not give I <= 0 on every scored strip where the DEM flows (with no such strip, only the status
+/// counts). False for a model that arrests, a field that decays to u = 0, a failed or unconverged
+/// solve, whatever its status says.
 bool flowing_steady_state(const ModelScore& score);
 
 /// The strips scored (indices into the run's profiles).

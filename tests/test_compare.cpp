@@ -98,4 +98,11 @@ TEST_CASE("a score counts the strips where the model gives no flow", "[compare]"
   // A failed solve is not one either, whatever its profile.
   ngf.status = "not steady by t = max_time";
   CHECK_FALSE(compare::flowing_steady_state(compare::score_model(run.profiles, ngf, o)));
+  // Where the DEM flows on no scored strip, an arrested prediction cannot be told apart: the
+  // status decides.
+  RunData still = run;
+  for (auto& v : still.profiles.columns.at("inertial_number").value) v = 0;
+  const auto unscored = compare::score_model(still.profiles, arrested, o);
+  CHECK(unscored.I.strips == 0);
+  CHECK(compare::flowing_steady_state(unscored));
 }
