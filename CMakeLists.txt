@@ -17,6 +17,7 @@ option(NLGRAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(HDF5 REQUIRED COMPONENTS C CXX HL)               # HL: dimension scales (H5DS)
 find_package(OpenMP REQUIRED)
+find_package(Threads REQUIRED)
 find_package(tomlplusplus 3 REQUIRED)
 find_package(CLI11 2 REQUIRED)
 find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvode kinsol)
@@ -86,7 +87,7 @@ target_include_directories(nlgran_dem PUBLIC ${PROJECT_SOURCE_DIR})
 set_source_files_properties(dem/strip_profiles.cpp dem/msd_recorder.cpp dem/diffusivity_fit.cpp dem/local_law_fit.cpp
                             dem/flow_measurement.cpp dem/cage_tracker.cpp dem/steadiness.cpp
                             PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-tree-slp-vectorize")
-target_link_libraries(nlgran_dem PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen)
+target_link_libraries(nlgran_dem PUBLIC OpenMP::OpenMP_CXX Threads::Threads Eigen3::Eigen)
 
 # continuum: the local law, non-local fluidity (steady; dynamic with SUNDIALS) and scaling models
 add_library(nlgran_continuum

@@ -57,7 +57,7 @@ void add_demo_command(CLI::App& app, Action& action) {
   auto opts = std::make_shared<DemoOptions>();
   CLI::App* cmd = app.add_subcommand("demo", "The main job on a small PSG flow: run, predict, compare (~15 s)");
   cmd->add_option("-o,--output", opts->dir, "Directory for the scene, run, prediction and report")->capture_default_str();
-  cmd->add_option("--threads", opts->threads, "OpenMP threads (default: all cores)")->check(CLI::Range(1, max_threads()));
+  cmd->add_option("--threads", opts->threads, "threads (default: all cores)")->check(CLI::Range(1, max_threads()));
   cmd->add_flag("-q,--quiet", opts->quiet, "Print nothing but errors");
   cmd->callback([opts, &action] { action = [opts] { return demo_command(*opts); }; });
 }

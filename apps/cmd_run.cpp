@@ -191,7 +191,7 @@ void add_run_command(CLI::App& app, Action& action) {
   cmd->add_option("scene", opts->scene, "Scene file (TOML)")->required()->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", opts->output, "Run file to write (HDF5)")->required();
   cmd->add_option("--threads", opts->threads,
-                  "OpenMP threads (default: all cores, at most one per 800 grains)")
+                  "threads (default: all cores, at most one per 800 grains)")
       ->check(CLI::Range(1, max_threads()));
   cmd->add_flag("--resume", opts->resume,
                 "Continue from RUN.h5.checkpoint (same scene and thread count)");

@@ -432,7 +432,7 @@ void add_study_command(CLI::App& app, Action& action) {
   cmd->add_option("-o,--output", opts->output, "Study directory (runs/, reports/, figures/, study.md, study.json)")
       ->required();
   cmd->add_option("--jobs", opts->jobs, "Runs at a time")->check(CLI::Range(1, 64));
-  cmd->add_option("--threads", opts->threads, "OpenMP threads per run (default: cores / jobs)")
+  cmd->add_option("--threads", opts->threads, "threads per run (default: cores / jobs)")
       ->check(CLI::Range(1, max_threads()));
   cmd->add_option("--min-strain", opts->min_strain,
                   "Quote MSD-based values (D, onset, caging) of strips strained at least this much")

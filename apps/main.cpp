@@ -7,7 +7,6 @@
 
 #include "apps/allocator_tuning.h"
 #include "apps/commands.h"
-#include "apps/openmp_wait_policy.h"
 #include "core/error.h"
 #include "core/provenance.h"
 
@@ -18,7 +17,6 @@ int max_threads() { return std::max({1, omp_get_num_procs(), omp_get_num_places(
 }  // namespace nlgran::apps
 
 int main(int argc, char** argv) {
-  nlgran::apps::ensure_active_openmp_wait(argv);
   nlgran::apps::keep_heap_slack();
   CLI::App app{"nlgran: DEM simulations and continuum models of dense granular flows", "nlgran"};
   nlgran::set_command_line(argc, argv);

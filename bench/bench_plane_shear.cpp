@@ -26,14 +26,12 @@
 #include <string>
 #include <vector>
 
-#include "apps/openmp_wait_policy.h"
 #include "core/scene.h"
 #include "dem/configuration.h"
 #include "dem/packing.h"
 #include "dem/simulation.h"
 
 int main(int argc, char** argv) {
-  nlgran::apps::ensure_active_openmp_wait(argv);
   double height = 60, inertial = 0.01;
   int threads = 1, repeats = 5;
   long steps = 20000, warm = 5000;

@@ -1,17 +1,18 @@
 // What a step's synchronisation costs two threads, and what the grains on the boundary between
-// them add: the engine opens one OpenMP region per step and passes three phases between its
+// them add: the engine gives its team one job per step and passes three phases between its
 // threads with spin waits (dem/team_progress.h: after the drift every thread waits for the other,
 // before the reduction the second waits for the first). This times that step without the work,
-// once in one OpenMP region per step as the engine does, once on a persistent thread of our own
-// that spins on a ticket between steps: the most a team of our own could save per step. With
-// --boundary-grains G it moves what G grains of thread 1 that thread 0's rows reach cost the
-// engine: thread 1 writes 7 values of each in its drift (x, y, vx, vy, the end velocities, omega),
-// thread 0 reads them in its force pass and adds 3 (fx, fy, torque) into thread 1's arrays, which
-// thread 1 reads and zeroes in its reduction (docs/performance-log.md, "Threads").
+// once on the engine's team (dem/thread_team.h: a persistent thread that spins on a ticket
+// between jobs), once in one OpenMP region per step, as the engine ran it before it had a team of
+// its own. With --boundary-grains G it moves what G grains of thread 1 that thread 0's rows reach
+// cost the engine: thread 1 writes 7 values of each in its drift (x, y, vx, vy, the end
+// velocities, omega), thread 0 reads them in its force pass and adds 3 (fx, fy, torque) into
+// thread 1's arrays, which thread 1 reads and zeroes in its reduction (docs/performance-log.md,
+// "Threads").
 //   bench_team_sync [--steps N] [--repeats R] [--boundary-grains G]
-// Prints, for each, the median over the repeats of the wall time per step. The own-thread team
-// runs first, before libgomp starts its threads (with OMP_WAIT_POLICY=active, set here as nlgran
-// sets it, an idle libgomp thread spins and would take a core from ours).
+// Prints, for each, the median over the repeats of the wall time per step. The team runs first,
+// before libgomp starts its threads (with OMP_WAIT_POLICY=active, set here as nlgran set it then,
+// an idle libgomp thread spins and would take a core from the team's).
 #include <omp.h>
 #include <sched.h>
 
@@ -26,9 +27,10 @@
 #include <thread>
 #include <vector>
 
-#include "apps/openmp_wait_policy.h"
+#include "bench/openmp_wait_policy.h"
 #include "bench/bench_options.h"
 #include "dem/team_progress.h"
+#include "dem/thread_team.h"
 
 namespace {
 
@@ -88,29 +90,16 @@ double openmp_steps(long n, Boundary& b) {
   return std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / double(n);
 }
 
-/// ns per step: a thread of our own spins on a ticket per step; the caller waits for its end.
-double own_thread_steps(long n, Boundary& b) {
+/// ns per step: the engine's own team (dem/thread_team.h), one job per step.
+double team_steps(long n, Boundary& b) {
   TeamProgress p(2);
-  alignas(64) std::atomic<std::int64_t> ticket{-1};
-  alignas(64) std::atomic<std::int64_t> finished{-1};
-  std::thread other([&] {
-    for (long s = 0; s < n; ++s) {
-      while (ticket.load(std::memory_order_acquire) < s) {
-      }
-      phases(p, std::uint64_t(3 * s), 1, b, s);
-      finished.store(s, std::memory_order_release);
-    }
-  });
+  nlgran::dem::ThreadTeam team(2);
   const auto t0 = std::chrono::steady_clock::now();
   for (long s = 0; s < n; ++s) {
-    ticket.store(s, std::memory_order_release);
-    phases(p, std::uint64_t(3 * s), 0, b, s);
-    while (finished.load(std::memory_order_acquire) < s) {
-    }
+    const std::uint64_t base = p.begin();
+    team.run([&](int t) { phases(p, base, t, b, s); });
   }
-  const double ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / double(n);
-  other.join();
-  return ns;
+  return std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() / double(n);
 }
 
 double median(std::vector<double> v) {
@@ -121,7 +110,7 @@ double median(std::vector<double> v) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  nlgran::apps::ensure_active_openmp_wait(argv);
+  nlgran::bench::ensure_active_openmp_wait(argv);
   long n = 200000, repeats = 5, grains = 0;
   nlgran::bench::parse_options(kProgram, argc, argv,
                                {{"--steps", &n, 1000, 100000000}, {"--repeats", &repeats, 1, 1000},
@@ -130,13 +119,13 @@ int main(int argc, char** argv) {
   cpu_set_t mask;  // two threads spinning on one CPU would take time slices, not round trips
   if (sched_getaffinity(0, sizeof mask, &mask) != 0 || CPU_COUNT(&mask) < 2)
     bad("this process may run on one CPU only: no second thread to wait for");
-  std::vector<double> own, omp;
+  std::vector<double> team, omp;
   Boundary b(grains);
-  for (long r = 0; r < repeats; ++r) own.push_back(own_thread_steps(n, b));
+  for (long r = 0; r < repeats; ++r) team.push_back(team_steps(n, b));
   for (long r = 0; r < repeats; ++r) omp.push_back(openmp_steps(n, b));
   if (!std::isfinite(b.sink)) bad("the boundary's sums are not finite");
-  std::printf("a step of two threads without work, %ld boundary grains, median of %ld x %ld steps: OpenMP region %.0f ns (%.0f-%.0f), own thread %.0f ns (%.0f-%.0f)\n",
+  std::printf("a step of two threads without work, %ld boundary grains, median of %ld x %ld steps: OpenMP region %.0f ns (%.0f-%.0f), the engine's team %.0f ns (%.0f-%.0f)\n",
               grains, repeats, n, median(omp), *std::min_element(omp.begin(), omp.end()), *std::max_element(omp.begin(), omp.end()),
-              median(own), *std::min_element(own.begin(), own.end()), *std::max_element(own.begin(), own.end()));
+              median(team), *std::min_element(team.begin(), team.end()), *std::max_element(team.begin(), team.end()));
   return 0;
 }

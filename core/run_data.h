@@ -53,7 +53,7 @@ struct RunStats {
   double simulated_time = 0;  ///< t_i, whole run (compaction, warm-up and measurement)
   double measured_time = 0;   ///< t_i of the measurement
   double wall_seconds = 0;
-  int threads = 1;                 ///< nlgran: OpenMP threads; LAMMPS: MPI processes
+  int threads = 1;                 ///< nlgran: the engine's threads; LAMMPS: MPI processes
   double particle_steps_per_second = 0;
   std::string engine = "nlgran";   ///< the engine that simulated the run: nlgran or lammps
 };

@@ -12,10 +12,10 @@
 // the driver sets; their contacts use m_eff = m of the mobile grain (a rigid wall); they stay at
 // the end of the arrays when grains are sorted, get no body force, count in no kinetic sum, and
 // pairs of two immobile grains are not listed.
-// Threads: one parallel region per step (drift | forces | reduction + kick, with spin waits
-// between: team_progress.h), a second after a list rebuild, which is parallel on its own; one
-// thread opens none (an OpenMP region or barrier costs a futex system call even for a team of
-// one: 1.2-1.5 us each on the 2-core VM this was measured on). The list rows are split evenly by
+// Threads: one job of the engine's own team of threads per step (thread_team.h: drift | forces |
+// reduction + kick, with spin waits between: team_progress.h), a second after a list rebuild,
+// which is parallel on its own; one thread has no team. (An OpenMP region costs a futex system
+// call at its start and end, which the team's spinning threads do not.) The list rows are split evenly by
 // pairs, and each thread owns the grains of its rows in every pass (kicks, drift, the
 // reduction), so that a grain's data stays in one core's cache. Thread 0 sums forces into the
 // grains' arrays, every other thread into its own buffer over the grains its rows reach (the half
@@ -32,13 +32,12 @@
 // was rebuilt every 74-117 steps, with S every 105-164; test [list] checks the bound). S is
 // computed where the boundary asks for it (Boundary::kSpreadBound: the walled flows), else
 // infinite: plane shear's d_na have no common drift, and with S its bench rebuilt no less often.
-#include <omp.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <chrono>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <type_traits>
 #include <utility>
@@ -50,6 +49,7 @@
 #include "dem/grains.h"
 #include "dem/neighbor_list.h"
 #include "dem/team_progress.h"
+#include "dem/thread_team.h"
 #include "core/state_archive.h"
 
 namespace nlgran::dem {
@@ -85,7 +85,9 @@ class Engine {
 
   std::int64_t rebuilds = 0;
 
-  explicit Engine(int threads = 1) : threads_(std::max(1, threads)) {}
+  explicit Engine(int threads = 1) : threads_(std::max(1, threads)) {
+    if (threads_ > 1) team_ = std::make_unique<ThreadTeam>(threads_);
+  }
 
   int threads() const { return threads_; }
   double streaming_rate() const { return box.height > 0 ? box.shear_velocity / box.height : 0.0; }
@@ -193,7 +195,7 @@ class Engine {
         if (v->size() == order.size()) permute_by(*v, order);
     }
     list.immobile_begin = mobile();
-    list.build(grains.x, grains.y, grains.radius, box.images(), skin, order, threads_);
+    list.build(grains.x, grains.y, grains.radius, box.images(), skin, order, team_.get());
     row_bounds_ = list.balanced_rows(threads_);
     find_reach();
     for (ForceBuffer& b : buffers_) b.kernel.restart();  // a new list: time both loops again
@@ -282,10 +284,8 @@ class Engine {
   /// phase(t) for every part t = 0 .. threads-1, one phase after the other: every thread waits
   /// for all the others before each phase but the last, and before the last (the reduction) only
   /// for the earlier threads: a thread's rows reach only later grains (half list), so only
-  /// earlier threads' forces reach its grains. One OpenMP region for all of them (each region
-  /// costs a futex system call: see the top), none for one thread. A smaller team than asked
-  /// (OMP_DYNAMIC, a thread limit) runs every part on its first thread, in the same order of
-  /// summation.
+  /// earlier threads' forces reach its grains. One job of the team for all of them (thread_team.h),
+  /// none for one thread.
   template <class... Phases>
   void run_phases(const Phases&... phases) {
     if (threads_ == 1) {
@@ -294,26 +294,16 @@ class Engine {
     }
     constexpr int kLast = int(sizeof...(Phases));
     const std::uint64_t base = progress_.begin();
-#pragma omp parallel num_threads(threads_)
-    {
-      const int t = omp_get_thread_num();
-      if (omp_get_num_threads() == threads_) {
-        int k = 0;  // phases done
-        auto wait_before = [&] {
-          if (k == 0) return;
-          const int until = k + 1 == kLast ? t : threads_;  // the last phase: earlier threads only
-          for (int u = 0; u < until; ++u)
-            if (u != t) progress_.wait(u, base, k);
-        };
-        ((wait_before(), phases(t), progress_.done(t, base, ++k)), ...);
-      } else if (t == 0) {
-        ((for_each_part(phases)), ...);
-      }
-    }
-  }
-  template <class Phase>
-  void for_each_part(const Phase& phase) const {
-    for (int u = 0; u < threads_; ++u) phase(u);
+    team_->run([&](int t) {
+      int k = 0;  // phases done
+      auto wait_before = [&] {
+        if (k == 0) return;
+        const int until = k + 1 == kLast ? t : threads_;  // the last phase: earlier threads only
+        for (int u = 0; u < until; ++u)
+          if (u != t) progress_.wait(u, base, k);
+      };
+      ((wait_before(), phases(t), progress_.done(t, base, ++k)), ...);
+    });
   }
 
   /// Size the per-thread buffers for the current grain count (a no-op once sized).
@@ -501,6 +491,7 @@ class Engine {
 
   int threads_;
   TeamProgress progress_{threads_};
+  std::unique_ptr<ThreadTeam> team_;  ///< the threads of a team of two or more (none for one)
   std::vector<ForceBuffer> buffers_;
   std::vector<GrainArray<double>> extra_;  ///< force arrays of threads 1.. (fx, fy, torque each)
   std::vector<double> max_d2_, kinetic_;

@@ -8,7 +8,7 @@ namespace nlgran::dem {
 
 void NeighborList::build(const GrainArray<double>& x, const GrainArray<double>& y,
                          const GrainArray<double>& radius, const BoxImages& box, double skin,
-                         const std::vector<std::uint32_t>& old_index_of, int threads) {
+                         const std::vector<std::uint32_t>& old_index_of, ThreadTeam* team) {
   const std::size_t n = x.size();
   old_row_start_.swap(row_start);
   old_partner_.swap(partner);
@@ -55,7 +55,7 @@ void NeighborList::build(const GrainArray<double>& x, const GrainArray<double>& 
   }
 
   row_start.assign(n + 1, 0);
-  threads = std::max(1, threads);
+  const int threads = team ? team->threads() : 1;
   part_partner_.resize(std::size_t(threads));
   auto search = [&](int t) {
     const std::size_t lo = n * std::size_t(t) / std::size_t(threads);
@@ -93,11 +93,10 @@ void NeighborList::build(const GrainArray<double>& x, const GrainArray<double>& 
       row_start[i + 1] = std::uint32_t(out.size() - row_begin);  // row length for now
     }
   };
-  if (threads == 1) {
-    search(0);  // no OpenMP region for one thread (engine.h: its cost)
+  if (team) {
+    team->run(search);
   } else {
-#pragma omp parallel for num_threads(threads) schedule(static, 1)
-    for (int t = 0; t < threads; ++t) search(t);
+    search(0);
   }
   for (std::size_t i = 0; i < n; ++i) row_start[i + 1] += row_start[i];
   partner.resize(row_start[n]);
@@ -129,11 +128,15 @@ void NeighborList::build(const GrainArray<double>& x, const GrainArray<double>& 
         }
       }
     };
-    if (threads == 1) {
-      for (std::size_t i = 0; i < n; ++i) carry(i);  // no OpenMP region (an if clause opens one)
+    auto carry_part = [&](int t) {
+      const std::size_t lo = n * std::size_t(t) / std::size_t(threads);
+      const std::size_t hi = n * std::size_t(t + 1) / std::size_t(threads);
+      for (std::size_t i = lo; i < hi; ++i) carry(i);
+    };
+    if (team) {
+      team->run(carry_part);
     } else {
-#pragma omp parallel for num_threads(threads) schedule(static)
-      for (std::size_t i = 0; i < n; ++i) carry(i);
+      carry_part(0);
     }
   }
 }

@@ -10,6 +10,7 @@
 
 #include "core/state_archive.h"
 #include "dem/grains.h"
+#include "dem/thread_team.h"
 
 namespace nlgran::dem {
 
@@ -55,10 +56,11 @@ class NeighborList {
 
   /// Build from positions and radii. `old_index_of` maps a grain's new index to its index in the
   /// previous list (empty: unchanged order), so history follows grains that were reordered.
+  /// The search and the carrying of the history run on `team`'s threads (none: this thread).
   /// Throws std::invalid_argument if the box is narrower than three cells.
   void build(const GrainArray<double>& x, const GrainArray<double>& y,
              const GrainArray<double>& radius, const BoxImages& box, double skin,
-             const std::vector<std::uint32_t>& old_index_of = {}, int threads = 1);
+             const std::vector<std::uint32_t>& old_index_of = {}, ThreadTeam* team = nullptr);
 
   /// The order that sorts grains by cell (row-major), from the last build: for locality.
   const std::vector<std::uint32_t>& cell_order() const { return cell_order_; }

@@ -1,11 +1,11 @@
 // The PS driver: reproducibility for a seed and thread count, and pressure control; the
-// engine's threading (progress waits between phases, a smaller team than asked).
-#include <omp.h>
-
+// engine's threading (its team of threads, progress waits between phases).
 #include <algorithm>
 #include <atomic>
 #include <catch2/catch.hpp>
+#include <chrono>
 #include <cmath>
+#include <thread>
 #include <vector>
 
 #include "core/scene.h"
@@ -13,6 +13,7 @@
 #include "dem/grains.h"
 #include "dem/simulation.h"
 #include "dem/team_progress.h"
+#include "dem/thread_team.h"
 
 namespace {
 nlgran::Scene small_scene(std::uint64_t seed) {
@@ -54,40 +55,59 @@ TEST_CASE("a run is identical for a seed and thread count", "[plane-shear][deter
   CHECK(final_state(small_scene(5), 1) != final_state(small_scene(6), 1));
 }
 
-TEST_CASE("a team smaller than asked runs every part in the same order", "[plane-shear][determinism]") {
-  // Inside an active parallel region (nested parallelism off, the default) the engine's region
-  // gets one thread: its fallback runs both threads' parts on it.
-  const auto two = final_state(small_scene(5), 2);
-  std::vector<double> nested;
-  int team = 0;
-#pragma omp parallel num_threads(2)
-  {
-#pragma omp single
-    {
-#pragma omp parallel num_threads(2)
-      team = omp_get_num_threads();
-      nested = final_state(small_scene(5), 2);
+TEST_CASE("two engines of two threads each, run at once, give the runs of one alone", "[plane-shear][determinism][threads]") {
+  // Each engine has its own team (dem/thread_team.h): nothing is shared between two runs in one
+  // process (the Python module, a test), and four threads on fewer cores only take turns.
+  const auto alone = final_state(small_scene(5), 2);
+  std::vector<double> first, second;
+  std::thread other([&] { second = final_state(small_scene(5), 2); });
+  first = final_state(small_scene(5), 2);
+  other.join();
+  CHECK(first == alone);  // bitwise
+  CHECK(second == alone);
+  CHECK(alone != final_state(small_scene(5), 1));  // a different row split sums differently
+}
+
+TEST_CASE("a team runs every part once, each on its own thread, and wakes after sleeping", "[threads]") {
+  // Part 0 runs on the caller; run() returns when every part has, with its writes visible. Between
+  // jobs the workers spin, then sleep (after 2 ms idle): a job after a pause must still run.
+  constexpr int kThreads = 3;
+  nlgran::dem::ThreadTeam team(kThreads);
+  REQUIRE(team.threads() == kThreads);
+  std::vector<int> slot(kThreads, -1);
+  std::vector<std::thread::id> who(kThreads);
+  int stale = 0, shared = 0;
+  auto job = [&](int r) {
+    team.run([&](int t) { slot[std::size_t(t)] = r, who[std::size_t(t)] = std::this_thread::get_id(); });
+    for (int t = 0; t < kThreads; ++t) {
+      if (slot[std::size_t(t)] != r) ++stale;
+      for (int u = 0; u < t; ++u)
+        if (who[std::size_t(u)] == who[std::size_t(t)]) ++shared;
     }
+    if (who[0] != std::this_thread::get_id()) ++shared;
+  };
+  for (int r = 0; r < 20000; ++r) job(r);  // back to back: the workers spin
+  for (int r = 0; r < 5; ++r) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));  // the workers go to sleep
+    job(20000 + r);
   }
-  REQUIRE(team == 1);  // the premise: the nested region had a smaller team
-  CHECK(nested == two);  // bitwise
-  CHECK(nested != final_state(small_scene(5), 1));  // a different row split sums differently
+  CHECK(stale == 0);
+  CHECK(shared == 0);
 }
 
 TEST_CASE("a thread waiting on another's phase sees what that phase wrote", "[threads]") {
-  // Regions of two phases, as the engine's step: each thread writes its slot in phase 1 and
+  // Jobs of two phases, as the engine's step: each thread writes its slot in phase 1 and
   // reads every slot after waiting for the others' phase 1; in phase 2 thread 0 writes, thread 1
-  // waits for it and reads. A wait that returned early would read an older region's value.
+  // waits for it and reads. A wait that returned early would read an older job's value.
   constexpr int kThreads = 2, kRegions = 5000;
   nlgran::dem::TeamProgress progress(kThreads);
   std::vector<std::atomic<int>> slot(kThreads);
   for (auto& v : slot) v = -1;
+  nlgran::dem::ThreadTeam team(kThreads);
   std::atomic<int> second{-1}, stale{0}, regions{0};
   for (int r = 0; r < kRegions; ++r) {
     const std::uint64_t base = progress.begin();
-#pragma omp parallel num_threads(kThreads)
-    if (omp_get_num_threads() == kThreads) {
-      const int t = omp_get_thread_num();
+    team.run([&](int t) {
       slot[std::size_t(t)].store(r, std::memory_order_relaxed);
       progress.done(t, base, 1);
       for (int u = 0; u < kThreads; ++u) {
@@ -101,11 +121,11 @@ TEST_CASE("a thread waiting on another's phase sees what that phase wrote", "[th
         if (second.load(std::memory_order_relaxed) != r) ++stale;
         ++regions;
       }
-    }
+    });
   }
-  CHECK(regions == kRegions);  // the premise: every region had its two threads
+  CHECK(regions == kRegions);  // every job ran its two parts
   CHECK(stale == 0);
-  CHECK(progress.begin() == 2 * std::uint64_t(kRegions));  // counters equal after each region
+  CHECK(progress.begin() == 2 * std::uint64_t(kRegions));  // counters equal after each job
 }
 
 TEST_CASE("compaction brings the normal stress to P_w", "[plane-shear]") {

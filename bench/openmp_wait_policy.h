@@ -1,7 +1,7 @@
 #pragma once
-// The DEM step forks two short parallel regions per time step (~50-100 us apart). With libgomp's
-// default wait policy the idle thread goes to sleep between them, and on this class of
-// (virtualised) machine waking it costs as much as the work: 2-thread speedup 1.3 instead of 1.7.
+// For bench_team_sync's OpenMP regions, timed as the engine ran them until it had a team of its
+// own (dem/thread_team.h): with libgomp's default wait policy the idle thread sleeps between
+// regions, and on this class of (virtualised) machine waking it cost as much as a step's work.
 // libgomp reads OMP_WAIT_POLICY only when it loads, so we set it and re-execute the program once,
 // before anything else happens. A user's own OMP_WAIT_POLICY is respected.
 // With OMP_PROC_BIND set, libgomp has already bound this thread to its first place when main
@@ -14,7 +14,7 @@
 #include <cstdlib>
 #include <vector>
 
-namespace nlgran::apps {
+namespace nlgran::bench {
 
 inline void ensure_active_openmp_wait(char** argv) {
   if (std::getenv("OMP_WAIT_POLICY") != nullptr) return;
@@ -33,4 +33,4 @@ inline void ensure_active_openmp_wait(char** argv) {
   ::execv("/proc/self/exe", argv);  // returns only on failure: then run with the default policy
 }
 
-}  // namespace nlgran::apps
+}  // namespace nlgran::bench

@@ -1,0 +1,154 @@
+#pragma once
+// The engine's threads: a team of persistent threads that runs one job, f(t) for every part
+// t = 0 .. threads-1 (part 0 on the calling thread), and returns when all parts are done. Between
+// jobs a worker spins on the job's ticket, then yields, and after kIdleBeforeSleep of waiting
+// sleeps on a condition variable (a run's steps come microseconds apart; its writing and analysis
+// do not). An OpenMP region costs libgomp a futex system call at its start and end: about 0.4 us a
+// step more than this team with its cores 140 ns apart, 2.5 us with them 420 ns apart, where a
+// two-thread step of 1 200 grains takes 12-20 us (bench/bench_team_sync, docs/performance-log.md).
+//
+// With OpenMP's thread binding on (OMP_PROC_BIND), worker t is bound to OpenMP place t (modulo
+// the places), as libgomp binds its team; the calling thread keeps its own binding (place 0).
+// A job must not throw: as in an OpenMP region, an exception ends the program.
+#include <omp.h>
+#include <pthread.h>
+#include <sched.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace nlgran::dem {
+
+class ThreadTeam {
+ public:
+  explicit ThreadTeam(int threads) : threads_(std::max(1, threads)), done_(std::size_t(threads_)) {
+    workers_.reserve(std::size_t(threads_ - 1));
+    for (int t = 1; t < threads_; ++t) workers_.emplace_back([this, t] { work(t); });
+  }
+  ThreadTeam(const ThreadTeam&) = delete;
+  ThreadTeam& operator=(const ThreadTeam&) = delete;
+  ~ThreadTeam() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stop_.store(true, std::memory_order_seq_cst);
+      ticket_.fetch_add(1, std::memory_order_seq_cst);
+    }
+    wake_.notify_all();
+    for (std::thread& w : workers_) w.join();
+  }
+
+  int threads() const { return threads_; }
+
+  /// f(t) for t = 0 .. threads-1, part 0 on this thread; returns when every part has returned,
+  /// with their writes visible here.
+  template <class F>
+  void run(const F& f) {
+    if (threads_ == 1) {
+      f(0);
+      return;
+    }
+    job_ = [](const void* ctx, int t) { (*static_cast<const F*>(ctx))(t); };
+    context_ = &f;
+    const std::uint64_t ticket = ticket_.load(std::memory_order_relaxed) + 1;
+    // A release store, no fence: this thread goes on to its part while the line travels. A worker
+    // that counted itself asleep just before the new ticket reached it is woken below, once its
+    // part is late (the check here sees the usual case: a worker asleep since the last job).
+    ticket_.store(ticket, std::memory_order_release);
+    if (sleepers_.load(std::memory_order_relaxed) > 0) wake_sleepers();
+    f(0);
+    for (int u = 1; u < threads_; ++u) {
+      const std::atomic<std::uint64_t>& d = done_[std::size_t(u)].ticket;
+      for (int spins = 0; d.load(std::memory_order_acquire) < ticket; ++spins) {
+        if (spins > kSpinsBeforeYield) {
+          if (sleepers_.load(std::memory_order_relaxed) > 0) wake_sleepers();
+          std::this_thread::yield();
+        }
+        pause();
+      }
+    }
+  }
+
+ private:
+  static constexpr int kSpinsBeforeYield = 1000;  // each with a pause: about 30 us (32 ns a pause on the VM measured)
+  static constexpr std::chrono::milliseconds kIdleBeforeSleep{2};
+
+  /// A spin loop's pause: the spinning thread leaves the core's pipeline to its sibling.
+  static void pause() {
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();
+#endif
+  }
+
+  void work(int t) {
+    bind_to_place(t);
+    std::uint64_t seen = 0;
+    for (;;) {
+      std::uint64_t ticket = wait_for_ticket(seen);
+      if (stop_.load(std::memory_order_acquire)) return;
+      job_(context_, t);
+      seen = ticket;
+      done_[std::size_t(t)].ticket.store(ticket, std::memory_order_release);
+    }
+  }
+
+  /// Wakes the workers asleep in wait_for_ticket (their wait checks the ticket under the mutex:
+  /// after this lock, a ticket stored before it is what they see).
+  void wake_sleepers() {
+    { std::lock_guard<std::mutex> lock(mutex_); }
+    wake_.notify_all();
+  }
+
+  /// Waits until the ticket differs from `seen`; returns it.
+  std::uint64_t wait_for_ticket(std::uint64_t seen) {
+    std::uint64_t now;
+    const auto since = std::chrono::steady_clock::now();
+    for (int k = 1;; ++k) {
+      if ((now = ticket_.load(std::memory_order_acquire)) != seen) return now;
+      if (k > kSpinsBeforeYield) std::this_thread::yield();  // more threads than free cores
+      pause();
+      if (k % 256 == 0 && std::chrono::steady_clock::now() - since > kIdleBeforeSleep) break;
+    }
+    std::unique_lock<std::mutex> lock(mutex_);
+    sleepers_.fetch_add(1, std::memory_order_relaxed);
+    wake_.wait(lock, [&] { return (now = ticket_.load(std::memory_order_acquire)) != seen; });
+    sleepers_.fetch_sub(1, std::memory_order_relaxed);
+    return now;
+  }
+
+  /// Under OMP_PROC_BIND, this thread to OpenMP place t (modulo the places).
+  static void bind_to_place(int t) {
+    const int places = omp_get_num_places();
+    if (omp_get_proc_bind() == omp_proc_bind_false || places <= 0) return;
+    const int p = t % places;
+    std::vector<int> ids(std::size_t(omp_get_place_num_procs(p)));
+    omp_get_place_proc_ids(p, ids.data());
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    for (int id : ids)
+      if (id >= 0 && id < CPU_SETSIZE) CPU_SET(id, &set);
+    if (CPU_COUNT(&set) > 0) ::pthread_setaffinity_np(::pthread_self(), sizeof set, &set);  // on failure: unbound
+  }
+
+  int threads_;
+  struct alignas(64) Done {  // one cache line each
+    std::atomic<std::uint64_t> ticket{0};
+  };
+  std::vector<Done> done_;
+  alignas(64) std::atomic<std::uint64_t> ticket_{0};
+  void (*job_)(const void*, int) = nullptr;
+  const void* context_ = nullptr;
+  alignas(64) std::atomic<int> sleepers_{0};
+  std::atomic<bool> stop_{false};
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::vector<std::thread> workers_;
+};
+
+}  // namespace nlgran::dem
