@@ -19,7 +19,6 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
-#include <memory>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -54,6 +53,15 @@ class ThreadTeam {
       f(0);
       return;
     }
+    run_team(f);
+  }
+
+ private:
+  static constexpr int kSpinsBeforeYield = 1000;  // each with a pause: about 30 us (32 ns a pause on the VM measured)
+  static constexpr std::chrono::milliseconds kIdleBeforeSleep{2};
+
+  template <class F>
+  void run_team(const F& f) noexcept {  // a part that throws ends the program, as in a worker
     job_ = [](const void* ctx, int t) { (*static_cast<const F*>(ctx))(t); };
     context_ = &f;
     const std::uint64_t ticket = ticket_.load(std::memory_order_relaxed) + 1;
@@ -74,10 +82,6 @@ class ThreadTeam {
       }
     }
   }
-
- private:
-  static constexpr int kSpinsBeforeYield = 1000;  // each with a pause: about 30 us (32 ns a pause on the VM measured)
-  static constexpr std::chrono::milliseconds kIdleBeforeSleep{2};
 
   /// A spin loop's pause: the spinning thread leaves the core's pipeline to its sibling.
   static void pause() {

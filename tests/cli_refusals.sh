@@ -26,8 +26,8 @@ check broken "invalid TOML" run "$data/broken.toml" -o "$work/run.h5" --quiet
 check missing_file "File does not exist" run "$data/does_not_exist.toml" -o "$work/run.h5"
 check bad_threads "not in range 1 to" run "$data/misspelt.toml" -o "$work/run.h5" --threads 0
 # With OpenMP's thread binding on (OMP_PROC_BIND, common on clusters) every CPU of the process is
-# still there for --threads (libgomp binds the first thread before main; nlgran's re-exec kept
-# only that thread's CPU, and --threads allowed 1).
+# still there for --threads (libgomp binds the first thread to one place before main; nlgran once
+# re-executed itself keeping only that place's CPUs, and --threads allowed 1).
 cpus=$(nproc)
 for env in OMP_PROC_BIND=true OMP_PROC_BIND=close OMP_PROC_BIND=spread "OMP_PROC_BIND=true OMP_WAIT_POLICY=passive"; do
   range=$(env $env "$nlgran" run --help | grep -o -- "--threads INT:INT in \[1 - [0-9]*\]")
