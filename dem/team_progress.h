@@ -2,7 +2,7 @@
 // How far each thread of the engine's team has come through the phases of one job of the team
 // (thread_team.h), for waits between phases without a system call: a thread publishes each phase it finishes
 // (release) and waits (acquire) for just the threads whose results its next phase reads, spinning
-// and then yielding (so that more threads than free cores still progress). libgomp's
+// and then yielding (spin_wait.h: so that more threads than free cores still progress). libgomp's
 // `omp barrier` makes a futex system call at every barrier, 1.2-1.5 us on the 2-core VM this was
 // measured on, where a spin wait on an atomic counter cost 0.4-0.6 us (a step of 900 grains takes
 // about 30 us on two threads there).
@@ -14,8 +14,9 @@
 #include <algorithm>
 #include <atomic>
 #include <cstdint>
-#include <thread>
 #include <vector>
+
+#include "dem/spin_wait.h"
 
 namespace nlgran::dem {
 
@@ -37,12 +38,10 @@ class TeamProgress {
   /// Wait until thread u has finished phase k of the job that began at `base`.
   void wait(int u, std::uint64_t base, int k) const {
     const std::atomic<std::uint64_t>& c = count_[std::size_t(u)].phases;
-    for (int spins = 0; c.load(std::memory_order_acquire) < base + std::uint64_t(k); ++spins)
-      if (spins > kSpinsBeforeYield) std::this_thread::yield();
+    spin_until([&] { return c.load(std::memory_order_acquire) >= base + std::uint64_t(k); });
   }
 
  private:
-  static constexpr int kSpinsBeforeYield = 20000;  // ~20-50 us of spinning
   struct alignas(64) Counter {  // one cache line each: a thread's stores do not disturb the others'
     std::atomic<std::uint64_t> phases{0};
   };

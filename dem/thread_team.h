@@ -1,8 +1,8 @@
 #pragma once
 // The engine's threads: a team of persistent threads that runs one job, f(t) for every part
 // t = 0 .. threads-1 (part 0 on the calling thread), and returns when all parts are done. Between
-// jobs a worker spins on the job's ticket, then yields, and after kIdleBeforeSleep of waiting
-// sleeps on a condition variable (a run's steps come microseconds apart; its writing and analysis
+// jobs a worker spins on the job's ticket, then yields (spin_wait.h), and after kIdleBeforeSleep
+// of waiting sleeps on a condition variable (a run's steps come microseconds apart; its writing and analysis
 // do not). An OpenMP region costs libgomp a futex system call at its start and end: about 0.4 us a
 // step more than this team with its cores 140 ns apart, 2.5 us with them 420 ns apart, where a
 // two-thread step of 1 200 grains takes 12-20 us (bench/bench_team_sync, docs/performance-log.md).
@@ -22,6 +22,8 @@
 #include <mutex>
 #include <thread>
 #include <vector>
+
+#include "dem/spin_wait.h"
 
 namespace nlgran::dem {
 
@@ -57,8 +59,7 @@ class ThreadTeam {
   }
 
  private:
-  static constexpr int kSpinsBeforeYield = 1000;  // each with a pause: about 30 us (32 ns a pause on the VM measured)
-  static constexpr std::chrono::milliseconds kIdleBeforeSleep{2};
+  static constexpr std::chrono::microseconds kIdleBeforeSleep{2000};
 
   template <class F>
   void run_team(const F& f) noexcept {  // a part that throws ends the program, as in a worker
@@ -73,21 +74,9 @@ class ThreadTeam {
     f(0);
     for (int u = 1; u < threads_; ++u) {
       const std::atomic<std::uint64_t>& d = done_[std::size_t(u)].ticket;
-      for (int spins = 0; d.load(std::memory_order_acquire) < ticket; ++spins) {
-        if (spins > kSpinsBeforeYield) {
-          if (sleepers_.load(std::memory_order_relaxed) > 0) wake_sleepers();
-          std::this_thread::yield();
-        }
-        pause();
-      }
+      while (!spin_until([&] { return d.load(std::memory_order_acquire) >= ticket; }, kIdleBeforeSleep))
+        if (sleepers_.load(std::memory_order_relaxed) > 0) wake_sleepers();
     }
-  }
-
-  /// A spin loop's pause: the spinning thread leaves the core's pipeline to its sibling.
-  static void pause() {
-#if defined(__x86_64__) || defined(__i386__)
-    __builtin_ia32_pause();
-#endif
   }
 
   void work(int t) {
@@ -112,13 +101,7 @@ class ThreadTeam {
   /// Waits until the ticket differs from `seen`; returns it.
   std::uint64_t wait_for_ticket(std::uint64_t seen) {
     std::uint64_t now;
-    const auto since = std::chrono::steady_clock::now();
-    for (int k = 1;; ++k) {
-      if ((now = ticket_.load(std::memory_order_acquire)) != seen) return now;
-      if (k > kSpinsBeforeYield) std::this_thread::yield();  // more threads than free cores
-      pause();
-      if (k % 256 == 0 && std::chrono::steady_clock::now() - since > kIdleBeforeSleep) break;
-    }
+    if (spin_until([&] { return (now = ticket_.load(std::memory_order_acquire)) != seen; }, kIdleBeforeSleep)) return now;
     std::unique_lock<std::mutex> lock(mutex_);
     sleepers_.fetch_add(1, std::memory_order_relaxed);
     wake_.wait(lock, [&] { return (now = ticket_.load(std::memory_order_acquire)) != seen; });

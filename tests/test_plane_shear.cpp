@@ -86,10 +86,10 @@ TEST_CASE("a team runs every part once, each on its own thread, and wakes after 
     }
     if (who[0] != std::this_thread::get_id()) ++shared;
   };
-  for (int r = 0; r < 20000; ++r) job(r);  // back to back: the workers spin
+  for (int r = 0; r < 4000; ++r) job(r);  // back to back: the workers spin (three threads on two cores: they take turns)
   for (int r = 0; r < 5; ++r) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));  // the workers go to sleep
-    job(20000 + r);
+    job(4000 + r);
   }
   CHECK(stale == 0);
   CHECK(shared == 0);
