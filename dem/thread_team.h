@@ -1,14 +1,16 @@
 #pragma once
 // The engine's threads: a team of persistent threads that runs one job, f(t) for every part
 // t = 0 .. threads-1 (part 0 on the calling thread), and returns when all parts are done. Between
-// jobs a worker spins on the job's ticket, then yields (spin_wait.h), and after kIdleBeforeSleep
-// of waiting sleeps on a condition variable (a run's steps come microseconds apart; its writing and analysis
-// do not). An OpenMP region costs libgomp a futex system call at its start and end: about 0.4 us a
-// step more than this team with its cores 140 ns apart, 2.5 us with them 420 ns apart, where a
-// two-thread step of 1 200 grains takes 12-20 us (bench/bench_team_sync, docs/performance-log.md).
+// jobs a worker spins on the job's ticket, then yields (spin_wait.h), and after 20 ms idle
+// sleeps on a condition variable (a run's steps come microseconds apart; its writing and analysis
+// do not). An OpenMP region costs libgomp a futex system call at its start and end: a step's
+// synchronisation took 0.3-0.4 us less on this team than in an OpenMP region with the cores
+// 106-142 ns apart, 0.1-0.6 us less with them 500-514 ns apart, where a two-thread step of 1 200
+// grains takes 12-20 us (bench/bench_team_sync, docs/performance-log.md).
 //
 // With OpenMP's thread binding on (OMP_PROC_BIND), worker t is bound to OpenMP place t (modulo
 // the places), as libgomp binds its team; the calling thread keeps its own binding (place 0).
+// Unbound, a worker that starts a job on the caller's CPU moves itself off it (move_off).
 // A job must not throw: as in an OpenMP region, an exception ends the program.
 #include <omp.h>
 #include <pthread.h>
@@ -29,7 +31,8 @@ namespace nlgran::dem {
 
 class ThreadTeam {
  public:
-  explicit ThreadTeam(int threads) : threads_(std::max(1, threads)), done_(std::size_t(threads_)) {
+  explicit ThreadTeam(int threads)
+      : threads_(std::max(1, threads)), bound_(omp_get_proc_bind() != omp_proc_bind_false && omp_get_num_places() > 0), done_(std::size_t(threads_)) {
     workers_.reserve(std::size_t(threads_ - 1));
     for (int t = 1; t < threads_; ++t) workers_.emplace_back([this, t] { work(t); });
   }
@@ -59,12 +62,14 @@ class ThreadTeam {
   }
 
  private:
-  static constexpr std::chrono::microseconds kIdleBeforeSleep{2000};
+  static constexpr std::chrono::microseconds kIdleBeforeSleep{20000};
+  static constexpr std::chrono::microseconds kLateWorker{1000};  ///< then the caller checks for a missed wake
 
   template <class F>
   void run_team(const F& f) noexcept {  // a part that throws ends the program, as in a worker
     job_ = [](const void* ctx, int t) { (*static_cast<const F*>(ctx))(t); };
     context_ = &f;
+    caller_cpu_ = bound_ ? -1 : ::sched_getcpu();
     const std::uint64_t ticket = ticket_.load(std::memory_order_relaxed) + 1;
     // A release store, no fence: this thread goes on to its part while the line travels. A worker
     // that counted itself asleep just before the new ticket reached it is woken below, once its
@@ -74,17 +79,18 @@ class ThreadTeam {
     f(0);
     for (int u = 1; u < threads_; ++u) {
       const std::atomic<std::uint64_t>& d = done_[std::size_t(u)].ticket;
-      while (!spin_until([&] { return d.load(std::memory_order_acquire) >= ticket; }, kIdleBeforeSleep))
+      while (!spin_until([&] { return d.load(std::memory_order_acquire) >= ticket; }, kLateWorker))
         if (sleepers_.load(std::memory_order_relaxed) > 0) wake_sleepers();
     }
   }
 
   void work(int t) {
-    bind_to_place(t);
+    if (bound_) bind_to_place(t);
     std::uint64_t seen = 0;
     for (;;) {
       std::uint64_t ticket = wait_for_ticket(seen);
       if (stop_.load(std::memory_order_acquire)) return;
+      if (caller_cpu_ >= 0 && ::sched_getcpu() == caller_cpu_) move_off(caller_cpu_);
       job_(context_, t);
       seen = ticket;
       done_[std::size_t(t)].ticket.store(ticket, std::memory_order_release);
@@ -109,10 +115,24 @@ class ThreadTeam {
     return now;
   }
 
+  /// This thread off `cpu`, to another CPU it may run on, which it keeps; its CPUs stay as they
+  /// were. A thread woken from its sleep (or the caller from a file's write) is often put on the
+  /// CPU of the thread that woke it, and two threads that never stop running stay together there
+  /// (the scheduler does not move a task whose cache is hot), at a time slice per phase: 7 of 65
+  /// samples of two-thread PS runs had both on one CPU, the runs 30-50% slower.
+  static void move_off(int cpu) {
+    cpu_set_t mine;
+    if (::pthread_getaffinity_np(::pthread_self(), sizeof mine, &mine) != 0) return;
+    if (!CPU_ISSET(cpu, &mine) || CPU_COUNT(&mine) < 2) return;
+    cpu_set_t others = mine;
+    CPU_CLR(cpu, &others);
+    if (::pthread_setaffinity_np(::pthread_self(), sizeof others, &others) == 0)  // moves it now
+      ::pthread_setaffinity_np(::pthread_self(), sizeof mine, &mine);
+  }
+
   /// Under OMP_PROC_BIND, this thread to OpenMP place t (modulo the places).
   static void bind_to_place(int t) {
     const int places = omp_get_num_places();
-    if (omp_get_proc_bind() == omp_proc_bind_false || places <= 0) return;
     const int p = t % places;
     std::vector<int> ids(std::size_t(omp_get_place_num_procs(p)));
     omp_get_place_proc_ids(p, ids.data());
@@ -124,6 +144,7 @@ class ThreadTeam {
   }
 
   int threads_;
+  bool bound_;  ///< OMP_PROC_BIND: the threads are bound to places, none moves off another
   struct alignas(64) Done {  // one cache line each
     std::atomic<std::uint64_t> ticket{0};
   };
@@ -131,6 +152,7 @@ class ThreadTeam {
   alignas(64) std::atomic<std::uint64_t> ticket_{0};
   void (*job_)(const void*, int) = nullptr;
   const void* context_ = nullptr;
+  int caller_cpu_ = -1;  ///< the CPU the caller started the job on (-1: bound threads)
   alignas(64) std::atomic<int> sleepers_{0};
   std::atomic<bool> stop_{false};
   std::mutex mutex_;

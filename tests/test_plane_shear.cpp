@@ -1,5 +1,8 @@
 // The PS driver: reproducibility for a seed and thread count, and pressure control; the
 // engine's threading (its team of threads, progress waits between phases).
+#include <pthread.h>
+#include <sched.h>
+
 #include <algorithm>
 #include <atomic>
 #include <catch2/catch.hpp>
@@ -70,7 +73,7 @@ TEST_CASE("two engines of two threads each, run at once, give the runs of one al
 
 TEST_CASE("a team runs every part once, each on its own thread, and wakes after sleeping", "[threads]") {
   // Part 0 runs on the caller; run() returns when every part has, with its writes visible. Between
-  // jobs the workers spin, then sleep (after 2 ms idle): a job after a pause must still run.
+  // jobs the workers spin, then sleep (after 20 ms idle): a job after a pause must still run.
   constexpr int kThreads = 3;
   nlgran::dem::ThreadTeam team(kThreads);
   REQUIRE(team.threads() == kThreads);
@@ -88,11 +91,43 @@ TEST_CASE("a team runs every part once, each on its own thread, and wakes after 
   };
   for (int r = 0; r < 4000; ++r) job(r);  // back to back: the workers spin (three threads on two cores: they take turns)
   for (int r = 0; r < 5; ++r) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));  // the workers go to sleep
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));  // the workers go to sleep (after 20 ms)
     job(4000 + r);
   }
   CHECK(stale == 0);
   CHECK(shared == 0);
+}
+
+TEST_CASE("a worker put on the caller's CPU moves off it at its next job", "[threads]") {
+  // The scheduler puts a woken thread beside the thread that woke it, and two threads that never
+  // stop running stay there. Here the caller is pinned to one CPU and the worker put on it (its
+  // CPUs then restored): at the next job it must run elsewhere.
+  cpu_set_t all;
+  REQUIRE(::sched_getaffinity(0, sizeof all, &all) == 0);
+  if (CPU_COUNT(&all) < 2) return;  // one CPU: nowhere to move
+  const int cpu = ::sched_getcpu();
+  cpu_set_t one;
+  CPU_ZERO(&one);
+  CPU_SET(cpu, &one);
+  REQUIRE(::pthread_setaffinity_np(::pthread_self(), sizeof one, &one) == 0);
+  int beside = 0, worker_cpu = -1;
+  {
+    nlgran::dem::ThreadTeam team(2);
+    for (int r = 0; r < 20; ++r) {
+      team.run([&](int t) {
+        if (t == 1) {
+          ::pthread_setaffinity_np(::pthread_self(), sizeof one, &one);  // now on the caller's CPU
+          ::pthread_setaffinity_np(::pthread_self(), sizeof all, &all);  // free to go, but hot here
+        }
+      });
+      team.run([&](int t) {
+        if (t == 1) worker_cpu = ::sched_getcpu();
+      });
+      if (worker_cpu == cpu) ++beside;
+    }
+  }
+  ::pthread_setaffinity_np(::pthread_self(), sizeof all, &all);
+  CHECK(beside == 0);
 }
 
 TEST_CASE("a thread waiting on another's phase sees what that phase wrote", "[threads]") {
