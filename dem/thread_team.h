@@ -118,8 +118,9 @@ class ThreadTeam {
   /// This thread off `cpu`, to another CPU it may run on, which it keeps; its CPUs stay as they
   /// were. A thread woken from its sleep (or the caller from a file's write) is often put on the
   /// CPU of the thread that woke it, and two threads that never stop running stay together there
-  /// (the scheduler does not move a task whose cache is hot), at a time slice per phase: 7 of 65
-  /// samples of two-thread PS runs had both on one CPU, the runs 30-50% slower.
+  /// (the scheduler does not move a task whose cache is hot), each phase waiting for the other's
+  /// time on the CPU: 7 of 65 samples of two-thread PS runs had both on one CPU (with OpenMP's
+  /// threads 0 of 57; with this, 1 of 100).
   static void move_off(int cpu) {
     cpu_set_t mine;
     if (::pthread_getaffinity_np(::pthread_self(), sizeof mine, &mine) != 0) return;
