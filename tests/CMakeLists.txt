@@ -144,9 +144,10 @@ add_test(NAME cli_configuration COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_configur
 # The same scene on 1 and 2 threads: profiles within their errors
 add_test(NAME threads_independent COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/threads_independent.sh $<TARGET_FILE:nlgran>
          ${PROJECT_SOURCE_DIR}/scenes ${CMAKE_CURRENT_SOURCE_DIR}/golden)
-# PROCESSORS 2: it runs alone under ctest -j2. A two-thread OpenMP run sharing its cores with
-# another process waits in spinning barriers (measured: the quick PS on 2 threads, 5.1 s alone,
-# 17.3 s beside one busy core); CI timed this test out at 300 s beside mpirun -np 2.
+# PROCESSORS 2: it runs alone under ctest -j2. A two-thread run sharing its cores with another
+# process spends its waits spinning (measured with the OpenMP team of before: the quick PS on 2
+# threads, 5.1 s alone, 17.3 s beside one busy core); CI timed this test out at 300 s beside
+# mpirun -np 2.
 set_tests_properties(threads_independent PROPERTIES TIMEOUT 300 PROCESSORS 2)
 
 # nlgran against LAMMPS through export-lammps / import-lammps (PS, I = 0.05; skipped without LAMMPS)
