@@ -12,7 +12,8 @@
 #include <unistd.h>
 
 #include <cstdlib>
-#include <vector>
+
+#include "dem/thread_team.h"
 
 namespace nlgran::bench {
 
@@ -22,12 +23,7 @@ inline void ensure_active_openmp_wait(char** argv) {
   if (omp_get_proc_bind() != omp_proc_bind_false && omp_get_num_places() > 0) {
     cpu_set_t all;
     CPU_ZERO(&all);
-    for (int p = 0; p < omp_get_num_places(); ++p) {
-      std::vector<int> ids(std::size_t(omp_get_place_num_procs(p)));
-      omp_get_place_proc_ids(p, ids.data());
-      for (int id : ids)
-        if (id >= 0 && id < CPU_SETSIZE) CPU_SET(id, &all);
-    }
+    for (int p = 0; p < omp_get_num_places(); ++p) nlgran::dem::add_place_cpus(p, all);
     if (CPU_COUNT(&all) > 0) ::sched_setaffinity(0, sizeof all, &all);  // on failure: as before
   }
   ::execv("/proc/self/exe", argv);  // returns only on failure: then run with the default policy

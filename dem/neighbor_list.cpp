@@ -56,10 +56,17 @@ void NeighborList::build(const GrainArray<double>& x, const GrainArray<double>& 
 
   row_start.assign(n + 1, 0);
   const int threads = team ? team->threads() : 1;
+  auto run_parts = [&](const auto& part) {  // part(t) for every thread t
+    if (team) {
+      team->run(part);
+    } else {
+      part(0);
+    }
+  };
+  auto part_begin = [&](int t) { return n * std::size_t(t) / std::size_t(threads); };  // grains [begin(t), begin(t + 1))
   part_partner_.resize(std::size_t(threads));
   auto search = [&](int t) {
-    const std::size_t lo = n * std::size_t(t) / std::size_t(threads);
-    const std::size_t hi = n * std::size_t(t + 1) / std::size_t(threads);
+    const std::size_t lo = part_begin(t), hi = part_begin(t + 1);
     std::vector<std::uint32_t>& out = part_partner_[std::size_t(t)];
     out.clear();
     out.reserve(std::size_t(4.5 * double(hi - lo)) + 16);
@@ -93,11 +100,7 @@ void NeighborList::build(const GrainArray<double>& x, const GrainArray<double>& 
       row_start[i + 1] = std::uint32_t(out.size() - row_begin);  // row length for now
     }
   };
-  if (team) {
-    team->run(search);
-  } else {
-    search(0);
-  }
+  run_parts(search);
   for (std::size_t i = 0; i < n; ++i) row_start[i + 1] += row_start[i];
   partner.resize(row_start[n]);
   index_rows();
@@ -128,16 +131,9 @@ void NeighborList::build(const GrainArray<double>& x, const GrainArray<double>& 
         }
       }
     };
-    auto carry_part = [&](int t) {
-      const std::size_t lo = n * std::size_t(t) / std::size_t(threads);
-      const std::size_t hi = n * std::size_t(t + 1) / std::size_t(threads);
-      for (std::size_t i = lo; i < hi; ++i) carry(i);
-    };
-    if (team) {
-      team->run(carry_part);
-    } else {
-      carry_part(0);
-    }
+    run_parts([&](int t) {
+      for (std::size_t i = part_begin(t), hi = part_begin(t + 1); i < hi; ++i) carry(i);
+    });
   }
 }
 

@@ -3,9 +3,10 @@
 // a pause in every turn (the spinning thread leaves the core's pipeline to a sibling), for up to
 // kSpinBeforeYield; then yielding the CPU at every check, for when there are more threads than
 // free cores and the thread waited for may need this one's CPU. A two-thread step of 1 200-3 600
-// grains takes 12-60 us, and one thread often waits tens of microseconds for the other (a slower
-// CPU); the yield's system call then only delays the thread that waits. Counted in time, not
-// turns: a pause takes 32 ns on the AMD VM this was measured on and a few on older CPUs.
+// grains takes 12-65 us, and with a threshold of 20 000 bare spins (6.5 us) a two-thread run of
+// 3 600 grains made 0.8 million yields (docs/performance-log.md); the yield's system call then
+// only delays the thread that waits. Counted in time, not turns: a pause takes 32 ns on the AMD
+// VM this was measured on, and other CPUs differ.
 #include <chrono>
 #include <thread>
 

@@ -4,9 +4,9 @@
 // jobs a worker spins on the job's ticket, then yields (spin_wait.h), and after 20 ms idle
 // sleeps on a condition variable (a run's steps come microseconds apart; its writing and analysis
 // do not). An OpenMP region costs libgomp a futex system call at its start and end: a step's
-// synchronisation took 0.3-0.4 us less on this team than in an OpenMP region with the cores
-// 106-142 ns apart, 0.1-0.6 us less with them 500-514 ns apart, where a two-thread step of 1 200
-// grains takes 12-20 us (bench/bench_team_sync, docs/performance-log.md).
+// synchronisation took 0.3-0.5 us less on this team than in an OpenMP region with the cores
+// 106-167 ns apart, 0.1-0.6 us less with them about 500 ns apart, where a two-thread step of
+// 1 200 grains takes 12-20 us (bench/bench_team_sync, docs/performance-log.md).
 //
 // With OpenMP's thread binding on (OMP_PROC_BIND), worker t is bound to OpenMP place t (modulo
 // the places), as libgomp binds its team; the calling thread keeps its own binding (place 0).
@@ -28,6 +28,14 @@
 #include "dem/spin_wait.h"
 
 namespace nlgran::dem {
+
+/// Adds the CPUs of OpenMP place p to `set`.
+inline void add_place_cpus(int p, cpu_set_t& set) {
+  std::vector<int> ids(std::size_t(omp_get_place_num_procs(p)));
+  omp_get_place_proc_ids(p, ids.data());
+  for (int id : ids)
+    if (id >= 0 && id < CPU_SETSIZE) CPU_SET(id, &set);
+}
 
 class ThreadTeam {
  public:
@@ -119,8 +127,8 @@ class ThreadTeam {
   /// were. A thread woken from its sleep (or the caller from a file's write) is often put on the
   /// CPU of the thread that woke it, and two threads that never stop running stay together there
   /// (the scheduler does not move a task whose cache is hot), each phase waiting for the other's
-  /// time on the CPU: 7 of 65 samples of two-thread PS runs had both on one CPU (with OpenMP's
-  /// threads 0 of 57; with this, 1 of 100).
+  /// time on the CPU: 7 of 63 samples of two-thread PS runs had both on one CPU (with OpenMP's
+  /// threads 0 of 56; with this, 1 of 99).
   static void move_off(int cpu) {
     cpu_set_t mine;
     if (::pthread_getaffinity_np(::pthread_self(), sizeof mine, &mine) != 0) return;
@@ -133,14 +141,9 @@ class ThreadTeam {
 
   /// Under OMP_PROC_BIND, this thread to OpenMP place t (modulo the places).
   static void bind_to_place(int t) {
-    const int places = omp_get_num_places();
-    const int p = t % places;
-    std::vector<int> ids(std::size_t(omp_get_place_num_procs(p)));
-    omp_get_place_proc_ids(p, ids.data());
     cpu_set_t set;
     CPU_ZERO(&set);
-    for (int id : ids)
-      if (id >= 0 && id < CPU_SETSIZE) CPU_SET(id, &set);
+    add_place_cpus(t % omp_get_num_places(), set);
     if (CPU_COUNT(&set) > 0) ::pthread_setaffinity_np(::pthread_self(), sizeof set, &set);  // on failure: unbound
   }
 
