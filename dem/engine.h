@@ -17,10 +17,16 @@
 // which is parallel on its own; one thread has no team. (An OpenMP region costs a futex system
 // call at its start and end, which the team's spinning threads do not.) The list rows are split evenly by
 // pairs, and each thread owns the grains of its rows in every pass (kicks, drift, the
-// reduction), so that a grain's data stays in one core's cache. Thread 0 sums forces into the
-// grains' arrays, every other thread into its own buffer over the grains its rows reach (the half
-// list reaches only later grains), reduced in a fixed order, so a run is reproducible for a given
-// seed and thread count.
+// reduction), so that a grain's data stays in one core's cache. Each thread sums the forces on its
+// own grains into the grains' arrays and those on later threads' grains (the half list reaches only
+// later grains: the next rows, the walls, across the Lees-Edwards boundary) into a buffer of its
+// own, so that no thread writes a line of another's grains in the force pass; the owner adds the
+// buffers to its grains in thread order, so a run is reproducible for a given seed and thread
+// count. (Thread 0 summed into the grains' arrays everywhere before, and every later thread
+// added its whole buffer in the reduction: the same sums in the same order, bit for bit; the
+// later thread's reduction touched all its grains' forces twice, and thread 0's force pass took
+// lines of thread 1's arrays while thread 1 held them: two threads +9% and +11% at 899 and 3.6k
+// grains with the cores ~630 ns apart, docs/performance-log.md.)
 //
 // Verlet-list rebuild: each grain accumulates its displacement relative to the streaming field
 // u = shear_rate (y - H/2) e_x of the boundary (non-affine displacement; a crossing grain keeps it
@@ -250,6 +256,12 @@ class Engine {
     std::size_t lo, hi;
   };
 
+  /// A piece of a thread's grains that earlier threads' rows reach, and those threads in order.
+  struct Inflow {
+    Span span;
+    std::vector<int> from;
+  };
+
   /// reach_[t]: the grains the rows of thread t write forces to (its own grains and their
   /// partners), as ascending disjoint spans; gaps of fewer than kSpanGap grains are closed. Its
   /// rows reach later grains only (half list), mostly just past its own, but also grains far
@@ -270,6 +282,30 @@ class Engine {
         } else {
           spans.push_back({j, std::size_t(j) + 1});
         }
+      }
+    }
+    // outer_[t]: the part of reach_[t] past t's own grains (other threads'); inflow_[t]: t's
+    // grains cut where the outer spans of earlier threads begin and end, each piece with the
+    // threads whose outer spans cover it, in thread order
+    outer_.assign(std::size_t(threads_), {});
+    inflow_.assign(std::size_t(threads_), {});
+    for (int t = 0; t < threads_; ++t)
+      for (const Span& r : reach_[std::size_t(t)])
+        if (r.hi > own(t).second) outer_[std::size_t(t)].push_back({std::max(r.lo, own(t).second), r.hi});
+    for (int t = 1; t < threads_; ++t) {
+      const auto [lo, hi] = own(t);
+      std::vector<std::size_t> cuts;
+      for (int u = 0; u < t; ++u)
+        for (const Span& r : outer_[std::size_t(u)])
+          if (r.lo < hi && r.hi > lo) cuts.push_back(std::max(r.lo, lo)), cuts.push_back(std::min(r.hi, hi));
+      std::sort(cuts.begin(), cuts.end());
+      cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
+      for (std::size_t c = 0; c + 1 < cuts.size(); ++c) {
+        Inflow in{{cuts[c], cuts[c + 1]}, {}};
+        for (int u = 0; u < t; ++u)
+          for (const Span& r : outer_[std::size_t(u)])
+            if (r.lo <= in.span.lo && in.span.hi <= r.hi) in.from.push_back(u);
+        if (!in.from.empty()) inflow_[std::size_t(t)].push_back(std::move(in));
       }
     }
   }
@@ -314,7 +350,7 @@ class Engine {
     if (pair_mass_term_.size() != list.pairs()) derive_pair_mass_terms();  // after a checkpoint's load
     if (vx_end_.size() == n && buffers_.size() == std::size_t(threads_)) return;
     buffers_.resize(std::size_t(threads_));
-    extra_.assign(std::size_t(threads_ - 1) * 3, GrainArray<double>(n, 0.0));
+    outer_force_.assign(std::size_t(threads_ - 1) * 3, GrainArray<double>(n, 0.0));
     max_d2_.assign(std::size_t(threads_), 0.0);
     spread_.assign(std::size_t(threads_), {});
     expired_.assign(std::size_t(threads_), 0);
@@ -394,53 +430,55 @@ class Engine {
   template <bool kRecord>
   void forces_part(int t) {
     ForceBuffer& buf = buffers_[std::size_t(t)];
-    if (t == 0) {
-      buf.fx = grains.fx.data(), buf.fy = grains.fy.data(), buf.torque = grains.torque.data();
-    } else {
-      const std::size_t e = std::size_t(t - 1) * 3;
-      buf.fx = extra_[e].data(), buf.fy = extra_[e + 1].data(), buf.torque = extra_[e + 2].data();
+    const auto [lo, hi] = own(t);
+    buf.fx = grains.fx.data(), buf.fy = grains.fy.data(), buf.torque = grains.torque.data();
+    for_own(t, lo, hi, [&](std::size_t i) { buf.fx[i] = buf.fy[i] = buf.torque[i] = 0; });
+    buf.own_end = hi;
+    if (t + 1 < threads_) {  // the last thread's rows reach only its own grains
+      const std::size_t e = std::size_t(t) * 3;
+      buf.outer_fx = outer_force_[e].data(), buf.outer_fy = outer_force_[e + 1].data(),
+      buf.outer_torque = outer_force_[e + 2].data();
+      for (const Span& r : outer_[std::size_t(t)])
+        for_own(t, r.lo, r.hi, [&](std::size_t i) { buf.outer_fx[i] = buf.outer_fy[i] = buf.outer_torque[i] = 0; });
     }
-    for (const Span& r : reach_[std::size_t(t)])
-      for_own(t, r.lo, r.hi, [&](std::size_t i) { buf.fx[i] = buf.fy[i] = buf.torque[i] = 0; });
     buf.reset_sums();
     const bool timed = !force_kernel && buf.kernel.timing();
     const ForceKernel kernel = force_kernel ? *force_kernel : buf.kernel.next();
     const auto start = timed ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
     std::visit(
         [&](const auto& law_) {
-          accumulate_contact_forces<Boundary, kRecord>(grains, list, box, law_, dt, row_bounds_[std::size_t(t)],
-                                                       row_bounds_[std::size_t(t) + 1], buf, vx_end_.data(),
-                                                       vy_end_.data(), pair_mass_term_.data(), kernel);
+          if (threads_ == 1) {
+            accumulate_contact_forces<Boundary, kRecord, false>(grains, list, box, law_, dt, lo, hi, buf, vx_end_.data(),
+                                                                vy_end_.data(), pair_mass_term_.data(), kernel);
+          } else {
+            accumulate_contact_forces<Boundary, kRecord, true>(grains, list, box, law_, dt, lo, hi, buf, vx_end_.data(),
+                                                               vy_end_.data(), pair_mass_term_.data(), kernel);
+          }
         },
         law);
     if (!force_kernel)
       buf.kernel.done(kernel, timed ? std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() : 0.0);
   }
 
-  /// Sum the buffers that reach this thread's grains into the grains' arrays, in thread order
-  /// (grains thread 0 does not reach start from zero); then (kick) the second half kick. A
-  /// thread's rows reach only its own and later grains, so thread 0 sums nothing.
+  /// Add what earlier threads' rows summed on this thread's grains (their outer buffers) to its
+  /// own sums, in thread order, the own sum last (((f_0 + f_1) + ...) + f_t, as one buffer after
+  /// the other); then (kick) the second half kick. A thread's rows reach only its own and later
+  /// grains, so thread 0 adds nothing.
   void reduce_part(int t, bool kick) {
     const auto [lo, hi] = own(t);
     Grains& g = grains;
-    std::size_t from = lo;  // zero what thread 0 does not reach
-    auto zero = [&](std::size_t a, std::size_t b) {
-      for_own(t, a, b, [&](std::size_t i) { g.fx[i] = g.fy[i] = g.torque[i] = 0; });
-    };
-    for (const Span& r : reach_[0]) {
-      if (r.lo >= hi) break;
-      if (r.lo > from) zero(from, r.lo);
-      from = std::max(from, r.hi);
-    }
-    zero(from, hi);
-    for (int u = 1; u < threads_; ++u) {
-      const std::size_t e = std::size_t(u - 1) * 3;
-      for (const Span& r : reach_[std::size_t(u)])
-        for (std::size_t i = std::max(lo, r.lo); i < std::min(hi, r.hi); ++i) {
-          g.fx[i] += extra_[e][i];
-          g.fy[i] += extra_[e + 1][i];
-          g.torque[i] += extra_[e + 2][i];
+    for (const Inflow& in : inflow_[std::size_t(t)]) {  // ((f_0 + f_1) + ...) + this thread's own
+      for (std::size_t i = in.span.lo; i < in.span.hi; ++i) {
+        const std::size_t e0 = std::size_t(in.from[0]) * 3;
+        double sx = outer_force_[e0][i], sy = outer_force_[e0 + 1][i], st = outer_force_[e0 + 2][i];
+        for (std::size_t k = 1; k < in.from.size(); ++k) {
+          const std::size_t e = std::size_t(in.from[k]) * 3;
+          sx += outer_force_[e][i], sy += outer_force_[e + 1][i], st += outer_force_[e + 2][i];
         }
+        g.fx[i] = sx + g.fx[i];
+        g.fy[i] = sy + g.fy[i];
+        g.torque[i] = st + g.torque[i];
+      }
     }
     const std::size_t hi_mobile = std::min(hi, mobile());
     if constexpr (BodyForce::enabled)
@@ -493,7 +531,8 @@ class Engine {
   TeamProgress progress_{threads_};
   std::unique_ptr<ThreadTeam> team_;  ///< the threads of a team of two or more (none for one)
   std::vector<ForceBuffer> buffers_;
-  std::vector<GrainArray<double>> extra_;  ///< force arrays of threads 1.. (fx, fy, torque each)
+  /// fx, fy, torque of each thread but the last: what its rows add to later threads' grains
+  std::vector<GrainArray<double>> outer_force_;
   std::vector<double> max_d2_, kinetic_;
   /// The range of the grains' displacements since the build, per thread (the drift's)
   struct Spread {
@@ -505,6 +544,8 @@ class Engine {
   GrainArray<double> vx_end_, vy_end_;  ///< velocities predicted at the end of the step (dashpot)
   std::vector<std::size_t> row_bounds_;
   std::vector<std::vector<Span>> reach_;  ///< per thread, derived from the list and row_bounds_ (find_reach)
+  std::vector<std::vector<Span>> outer_;  ///< per thread, the part of reach_ past its own grains
+  std::vector<std::vector<Inflow>> inflow_;  ///< per thread, what earlier threads add to its grains
   GrainArray<double> displacement_x_, displacement_y_;
   std::vector<double> pair_mass_term_;  ///< per listed pair (derive_pair_mass_terms; not state)
   double max_displacement2_ = 0, time_since_build_ = 0, height_at_build_ = 1, a_max_ = 0;

@@ -90,11 +90,17 @@ struct KernelChoice {
 };
 
 /// Per-thread force accumulators: force and torque arrays (size N, zeroed by the caller) and
-/// the sums of the pass.
+/// the sums of the pass. On a team (kOuter), the forces on grains from `own_end` on (other
+/// threads', which the half list's rows reach) go to the outer arrays instead, so that a thread
+/// writes no line of another thread's grains.
 struct ForceBuffer {
   double* fx = nullptr;
   double* fy = nullptr;
   double* torque = nullptr;
+  double* outer_fx = nullptr;
+  double* outer_fy = nullptr;
+  double* outer_torque = nullptr;
+  std::size_t own_end = std::numeric_limits<std::size_t>::max();
   double stress_xx = 0, stress_xy = 0, stress_yy = 0;  ///< sums of F_a l_b (not divided by area)
   std::size_t contacts = 0;
   double max_overlap = 0;
@@ -117,7 +123,7 @@ struct ForceBuffer {
 /// `pair_mass_term`: per listed pair, the law's mass_term of its effective mass 1 / (1/m_i + 1/m_j),
 /// a constant of the pair the engine derives at each list build (a division and, for the linear
 /// law, a square root less per touching pair and step).
-template <class Boundary, bool kRecord, class Law>
+template <class Boundary, bool kRecord, bool kOuter, class Law>
 void accumulate_contact_forces(const Grains& g, NeighborList& list, const Boundary& box_in,
                                const Law& law_in, double dt, std::size_t row_begin,
                                std::size_t row_end, ForceBuffer& out,
@@ -132,6 +138,10 @@ void accumulate_contact_forces(const Grains& g, NeighborList& list, const Bounda
   double* __restrict fx = out.fx;
   double* __restrict fy = out.fy;
   double* __restrict torque = out.torque;
+  double* const outer_fx = out.outer_fx;
+  double* const outer_fy = out.outer_fy;
+  double* const outer_torque = out.outer_torque;
+  const std::size_t own_end = out.own_end;
   const std::uint32_t* __restrict row_start = list.row_start.data();
   const std::uint32_t* __restrict partner = list.partner.data();
   const std::uint32_t* __restrict row_of = list.row_of.data();
@@ -171,9 +181,19 @@ void accumulate_contact_forces(const Grains& g, NeighborList& list, const Bounda
                                                                        ai * radius[j] / reach, dt, history[k], weight);
     const double Fx = f.normal * nx - f.tangential * ny;
     const double Fy = f.normal * ny + f.tangential * nx;
-    fx[j] -= Fx;
-    fy[j] -= Fy;
-    torque[j] -= radius[j] * f.tangential;
+    if constexpr (kOuter) {  // a select, no branch
+      const bool outer = j >= own_end;
+      double* px = outer ? outer_fx : fx;
+      double* py = outer ? outer_fy : fy;
+      double* pt = outer ? outer_torque : torque;
+      px[j] -= Fx;
+      py[j] -= Fy;
+      pt[j] -= radius[j] * f.tangential;
+    } else {
+      fx[j] -= Fx;
+      fy[j] -= Fy;
+      torque[j] -= radius[j] * f.tangential;
+    }
     sxx += Fx * dx;
     sxy += Fx * dy;
     syy += Fy * dy;
