@@ -302,3 +302,50 @@ TEST_CASE("the timed choice keeps by row once a pass by row is as fast as by blo
   CHECK(run(c, {100, 400, 100}, {150, 120, 101, 99}) == 4);
   CHECK(c.next() == ForceKernel::by_row);
 }
+
+TEST_CASE("on a team of threads every grain gets the forces one thread gives it", "[contact][threads]") {
+  // Each thread sums its rows' forces on its own grains in the grains' arrays and on later
+  // threads' grains in a buffer of its own, which the owner adds (Engine::reduce_part). A piece
+  // of grains missed or added twice shows as a force far from one thread's; the sums' order
+  // differs only in rounding. 16 threads on ~460 grains make slices thinner than a cell row, so
+  // that the rows of one thread reach the grains of two later threads, and a grain gets forces
+  // from two earlier threads' buffers.
+  auto gas = nlgran::test::random_gas(11, 24, 0.8, 0.3, true);
+  for (auto& g : gas) g.diameter *= 1.03;  // pressed: touching from the first force pass
+  GrainParams m;
+  const nlgran::dem::LeesEdwardsBox sheared{24, 24, 0, 0.5};
+  auto one = make_engine(gas, m, 0.02, 24, 1);
+  one.box = sheared;
+  REQUIRE(one.contacts > 100);
+  // by grain id (the engines sort their grains alike only while their trajectories agree)
+  auto by_id = [](const nlgran::dem::Grains& g, const auto& field) {
+    std::vector<double> v(g.size());
+    for (std::size_t i = 0; i < g.size(); ++i) v[g.id[i]] = field[i];
+    return v;
+  };
+  auto furthest = [](const std::vector<double>& a, const std::vector<double>& b) {
+    double d = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) d = std::max(d, std::fabs(a[i] - b[i]));
+    return d;
+  };
+  double f_scale = 0;
+  for (double f : one.grains.fx) f_scale = std::max(f_scale, std::fabs(f));
+  REQUIRE(f_scale > 0);
+  const auto fx1 = by_id(one.grains, one.grains.fx), fy1 = by_id(one.grains, one.grains.fy),
+             t1 = by_id(one.grains, one.grains.torque);
+  const double syy1 = one.contact_stress_yy;
+  for (int s = 0; s < 50; ++s) one.step();
+  const auto x1 = by_id(one.grains, one.grains.x), vy1 = by_id(one.grains, one.grains.vy);
+  for (int threads : {2, 3, 4, 16}) {
+    INFO(threads << " threads");
+    auto team = make_engine(gas, m, 0.02, 24, threads);
+    team.box = sheared;
+    CHECK(furthest(by_id(team.grains, team.grains.fx), fx1) < 1e-12 * f_scale);
+    CHECK(furthest(by_id(team.grains, team.grains.fy), fy1) < 1e-12 * f_scale);
+    CHECK(furthest(by_id(team.grains, team.grains.torque), t1) < 1e-12 * f_scale);
+    CHECK(team.contact_stress_yy == Approx(syy1).epsilon(1e-12));
+    for (int s = 0; s < 50; ++s) team.step();
+    CHECK(furthest(by_id(team.grains, team.grains.x), x1) < 1e-9);
+    CHECK(furthest(by_id(team.grains, team.grains.vy), vy1) < 1e-9);
+  }
+}
