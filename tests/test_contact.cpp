@@ -307,9 +307,9 @@ TEST_CASE("on a team of threads every grain gets the forces one thread gives it"
   // Each thread sums its rows' forces on its own grains in the grains' arrays and on later
   // threads' grains in a buffer of its own, which the owner adds (Engine::reduce_part). A piece
   // of grains missed or added twice shows as a force far from one thread's; the sums' order
-  // differs only in rounding. 16 threads on ~460 grains make slices thinner than a cell row, so
-  // that the rows of one thread reach the grains of two later threads, and a grain gets forces
-  // from two earlier threads' buffers.
+  // differs only in rounding. 16 threads on ~580 grains make slices about a cell row thick (~36
+  // grains), so that the rows of one thread reach the grains of two later threads, and a grain
+  // gets forces from two earlier threads' buffers (leaving the second out fails 5 checks here).
   auto gas = nlgran::test::random_gas(11, 24, 0.8, 0.3, true);
   for (auto& g : gas) g.diameter *= 1.03;  // pressed: touching from the first force pass
   GrainParams m;
