@@ -25,8 +25,8 @@
 // count. (Thread 0 summed into the grains' arrays everywhere before, and every later thread
 // added its whole buffer in the reduction: the same sums in the same order, bit for bit; the
 // later thread's reduction touched all its grains' forces twice, and thread 0's force pass took
-// lines of thread 1's arrays while thread 1 held them: two threads +9% and +11% at 899 and 3.6k
-// grains with the cores ~630 ns apart, docs/performance-log.md.)
+// lines of thread 1's arrays while thread 1 held them: the two-thread bench +10% at 899 grains,
+// +1% at 3.6k on the idle machine, docs/performance-log.md.)
 //
 // Verlet-list rebuild: each grain accumulates its displacement relative to the streaming field
 // u = shear_rate (y - H/2) e_x of the boundary (non-affine displacement; a crossing grain keeps it
