@@ -151,7 +151,7 @@ class Engine {
     a.io(vx_end_), a.io(vy_end_), a.io(row_bounds_), a.io(displacement_x_), a.io(displacement_y_);
     a.io(max_displacement2_), a.io(time_since_build_), a.io(height_at_build_), a.io(a_max_);
     if constexpr (std::is_same_v<A, StateReader>) {  // derived again by the next step (after check_state)
-      reach_.clear();
+      outer_.clear();
       pair_mass_term_.clear();
     }
   }
@@ -262,19 +262,20 @@ class Engine {
     std::vector<int> from;
   };
 
-  /// reach_[t]: the grains the rows of thread t write forces to (its own grains and their
+  /// reach[t]: the grains the rows of thread t write forces to (its own grains and their
   /// partners), as ascending disjoint spans; gaps of fewer than kSpanGap grains are closed. Its
   /// rows reach later grains only (half list), mostly just past its own, but also grains far
   /// away: the walls at the end of the arrays, across the Lees-Edwards boundary the top rows.
+  /// From it outer_ and inflow_ (below).
   void find_reach() {
     constexpr std::size_t kSpanGap = 16;
-    reach_.assign(std::size_t(threads_), {});
+    std::vector<std::vector<Span>> reach(static_cast<std::size_t>(threads_));
     std::vector<std::uint32_t> hit;
     for (int t = 0; t < threads_; ++t) {
       const auto [lo, hi] = own(t);
       hit.assign(list.partner.begin() + list.row_start[lo], list.partner.begin() + list.row_start[hi]);
       std::sort(hit.begin(), hit.end());
-      std::vector<Span>& spans = reach_[std::size_t(t)];
+      std::vector<Span>& spans = reach[std::size_t(t)];
       if (hi > lo) spans.push_back({lo, hi});
       for (std::uint32_t j : hit) {
         if (!spans.empty() && j < spans.back().hi + kSpanGap) {
@@ -284,13 +285,13 @@ class Engine {
         }
       }
     }
-    // outer_[t]: the part of reach_[t] past t's own grains (other threads'); inflow_[t]: t's
+    // outer_[t]: the part of reach[t] past t's own grains (other threads'); inflow_[t]: t's
     // grains cut where the outer spans of earlier threads begin and end, each piece with the
     // threads whose outer spans cover it, in thread order
     outer_.assign(std::size_t(threads_), {});
     inflow_.assign(std::size_t(threads_), {});
     for (int t = 0; t < threads_; ++t)
-      for (const Span& r : reach_[std::size_t(t)])
+      for (const Span& r : reach[std::size_t(t)])
         if (r.hi > own(t).second) outer_[std::size_t(t)].push_back({std::max(r.lo, own(t).second), r.hi});
     for (int t = 1; t < threads_; ++t) {
       const auto [lo, hi] = own(t);
@@ -345,7 +346,7 @@ class Engine {
   /// Size the per-thread buffers for the current grain count (a no-op once sized).
   void prepare_buffers() {
     const std::size_t n = grains.size();
-    if (reach_.size() != std::size_t(threads_)) find_reach();
+    if (outer_.size() != std::size_t(threads_)) find_reach();
     if (list.row_of.size() != list.pairs()) list.index_rows();  // after a checkpoint's load
     if (pair_mass_term_.size() != list.pairs()) derive_pair_mass_terms();  // after a checkpoint's load
     if (vx_end_.size() == n && buffers_.size() == std::size_t(threads_)) return;
@@ -468,8 +469,8 @@ class Engine {
     const auto [lo, hi] = own(t);
     Grains& g = grains;
     for (const Inflow& in : inflow_[std::size_t(t)]) {  // ((f_0 + f_1) + ...) + this thread's own
+      const std::size_t e0 = std::size_t(in.from[0]) * 3;
       for (std::size_t i = in.span.lo; i < in.span.hi; ++i) {
-        const std::size_t e0 = std::size_t(in.from[0]) * 3;
         double sx = outer_force_[e0][i], sy = outer_force_[e0 + 1][i], st = outer_force_[e0 + 2][i];
         for (std::size_t k = 1; k < in.from.size(); ++k) {
           const std::size_t e = std::size_t(in.from[k]) * 3;
@@ -543,8 +544,9 @@ class Engine {
   std::vector<char> expired_;  ///< each thread's decision this step: the list must be rebuilt
   GrainArray<double> vx_end_, vy_end_;  ///< velocities predicted at the end of the step (dashpot)
   std::vector<std::size_t> row_bounds_;
-  std::vector<std::vector<Span>> reach_;  ///< per thread, derived from the list and row_bounds_ (find_reach)
-  std::vector<std::vector<Span>> outer_;  ///< per thread, the part of reach_ past its own grains
+  /// per thread, the grains past its own that its rows reach, as spans (derived from the list and
+  /// row_bounds_: find_reach)
+  std::vector<std::vector<Span>> outer_;
   std::vector<std::vector<Inflow>> inflow_;  ///< per thread, what earlier threads add to its grains
   GrainArray<double> displacement_x_, displacement_y_;
   std::vector<double> pair_mass_term_;  ///< per listed pair (derive_pair_mass_terms; not state)
