@@ -13,7 +13,7 @@
 //   pattern that changes little from step to step: a branch predictor learns it when the system
 //   is small (a few thousand grains on the machine of docs/performance.md) and then this loop is
 //   the faster one;
-// - by block: two passes over each block of 64 rows, with no branch that depends on a pair:
+// - by block: two passes over each block of kForceBlockRows rows, with no branch that depends on a pair:
 //   the first tests every listed pair and writes the touching ones to a scratch list (always
 //   written, the count grows by the test's 0 or 1), the second computes their forces. Faster
 //   once the pattern is too long to be learned (57.8k grains: +65%).
@@ -34,8 +34,12 @@
 
 namespace nlgran::dem {
 
-/// Rows per block of the force pass (its scratch and row sums are sized by it).
-constexpr std::size_t kForceBlockRows = 64;
+/// Rows per block of the force pass (its scratch and row sums are sized by it). No result depends
+/// on it (a row's partners are later grains, so no later row of a block adds to a grain whose row
+/// sum waits for the block's end). 128 rather than 64: one thread, old and new alternated, 1.04e6
+/// grains +1.7-4.0% (three rounds), 57.8k +0.7-2.7% (two), 3.6k unchanged (by row runs there); 256
+/// ran as 64 did at 1.04e6 (docs/performance-log.md).
+constexpr std::size_t kForceBlockRows = 128;
 
 /// One contact: grains, force on i and branch vector l = x_i - x_j (minimum image).
 struct ContactRecord {
