@@ -37,7 +37,7 @@ namespace nlgran::dem {
 /// Rows per block of the force pass (its scratch and row sums are sized by it). No result depends
 /// on it (a row's partners are later grains, so no later row of a block adds to a grain whose row
 /// sum waits for the block's end). 128 rather than 64: one thread, old and new alternated, 1.04e6
-/// grains +1.7-4.0% (three rounds), 57.8k +0.7-2.7% (two), 3.6k unchanged (by row runs there); 256
+/// grains +1.9-4.0% (three rounds), 57.8k +0.7-2.7% (two), 3.6k unchanged (by row runs there); 256
 /// ran as 64 did at 1.04e6 (docs/performance-log.md).
 constexpr std::size_t kForceBlockRows = 128;
 
