@@ -72,6 +72,7 @@ void NeighborList::build(const GrainArray<double>& x, const GrainArray<double>& 
     out.reserve(std::size_t(4.5 * double(hi - lo)) + 16);
     for (std::size_t i = lo; i < hi; ++i) {
       const std::size_t row_begin = out.size();
+      if (i >= immobile_begin) continue;  // its partners would be later grains, immobile too: none
       const int cy = int(cell_of_[i]) / nx;
       for (int dyc = -1; dyc <= 1; ++dyc) {
         int row = cy + dyc;
@@ -86,9 +87,14 @@ void NeighborList::build(const GrainArray<double>& x, const GrainArray<double>& 
           int col = cx + dxc;
           col = col < 0 ? col + nx : col >= nx ? col - nx : col;
           const std::size_t c = std::size_t(row) * nx + col;
-          for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
+          // a cell's grains are in index order (the counting sort keeps it): the half list's
+          // partners of i are those after i, and a cell whose last grain is not after i has none
+          std::uint32_t k = cell_start_[c];
+          const std::uint32_t end = cell_start_[c + 1];
+          if (k == end || cell_order_[end - 1] <= i) continue;
+          while (cell_order_[k] <= i) ++k;
+          for (; k < end; ++k) {
             const std::uint32_t j = cell_order_[k];
-            if (j <= i || (i >= immobile_begin && j >= immobile_begin)) continue;
             double dx = x[i] - x[j], dy = y[i] - y[j];
             box.minimum_image(dx, dy);
             const double reach = radius[i] + radius[j] + skin;

@@ -12,6 +12,16 @@ namespace nlgran::dem {
 
 namespace {
 
+/// std::fmod(std::fmod(v, h) + h, h) for h > 0, bit for bit, without calling fmod when v is
+/// within (-h, 2h) (a sweep moves a grain by a fraction of a diameter; the calls took a seventh of
+/// the packing's time). fmod is exact: for v in [h, 2h) it is v - h, which the subtraction gives
+/// exactly (Sterbenz), and v itself in (-h, h); the same holds for the sum s = r + h in (0, 2h].
+double wrap_into_period(double v, double h) {
+  const double r = (v > -h && v < h) ? v : (v >= h && v < 2 * h) ? v - h : std::fmod(v, h);
+  const double s = r + h;
+  return s < h ? s : s < 2 * h ? s - h : std::fmod(s, h);
+}
+
 /// Place the grains of `diameters` at random in the region, numbered in row-major order of 2 d
 /// cells so that neighbours are near in memory (the sweeps, and the engine until its first sort by
 /// cell, run over the pairs in index order).
@@ -51,7 +61,7 @@ bool grow_without_overlaps(const PackingRequest& req, Grains& grains) {
   // The list holds every pair closer than a_i + a_j + skin at its build (radii scaled by the
   // growth then); it is rebuilt when grains could have closed that margin: twice the largest
   // displacement since the build plus the pair's growth, 2 a_max (growth - growth at the build).
-  constexpr double kSkin = 0.3;
+  constexpr double kSkin = 0.65;
   // Each sweep moves every grain by kRelaxation times the sum of its pairs' half overlaps (over-
   // relaxed Jacobi); the grains grow by 2% once no overlap exceeds kGrowthGate. Measured (4 seeds
   // each): (0.6, 1e-3), the earlier values, packed none of the 30 x 30 d boxes at 0.83 within the
@@ -105,7 +115,7 @@ bool grow_without_overlaps(const PackingRequest& req, Grains& grains) {
       grains.y[i] += kRelaxation * shift_y[i];
       grains.x[i] -= req.length * std::floor(grains.x[i] / req.length);
       if (req.periodic_y) {
-        grains.y[i] = req.y_min + std::fmod(std::fmod(grains.y[i] - req.y_min, req.height) + req.height, req.height);
+        grains.y[i] = req.y_min + wrap_into_period(grains.y[i] - req.y_min, req.height);
       } else {
         const double a = scaled[i];
         grains.y[i] = std::clamp(grains.y[i], req.y_min + a, req.y_min + req.height - a);
