@@ -99,8 +99,11 @@ bool grow_without_overlaps(const PackingRequest& req, Grains& grains) {
         const std::uint32_t j = list.partner[k];
         double dx = grains.x[i] - grains.x[j], dy = grains.y[i] - grains.y[j];
         box.minimum_image(dx, dy);
-        const double r = std::sqrt(dx * dx + dy * dy);
-        const double overlap = scaled[i] + scaled[j] - r;
+        const double r2 = dx * dx + dy * dy, reach = scaled[i] + scaled[j];
+        // most listed pairs are apart by far more than the roundings: no square root for them
+        if (r2 > reach * reach * (1 + 1e-9)) continue;
+        const double r = std::sqrt(r2);
+        const double overlap = reach - r;
         if (overlap <= 0) continue;
         worst = std::max(worst, overlap);
         const double nx = r > 0 ? dx / r : 1.0, ny = r > 0 ? dy / r : 0.0;
