@@ -61,6 +61,11 @@ bool grow_without_overlaps(const PackingRequest& req, Grains& grains) {
   // The list holds every pair closer than a_i + a_j + skin at its build (radii scaled by the
   // growth then); it is rebuilt when grains could have closed that margin: twice the largest
   // displacement since the build plus the pair's growth, 2 a_max (growth - growth at the build).
+  // No result depends on the skin (a sweep takes the overlapping pairs in the same order from any
+  // list that holds them all). 57.8k grains packed fastest at 0.65 d (4.06-4.11 s; 0.8: 4.17-4.22
+  // s, 1.0: 4.57 s; before this file's other two speed-ups, 0.3: 7.7 s, 0.5: 5.85 s, 0.65: 5.5 s); less
+  // where the box is shorter than three cells of 2 a_max + 0.65 (the list needs three across; the
+  // scene check lets a box be as short as three cells of the engine's skin).
   constexpr double kSkin = 0.65;
   // Each sweep moves every grain by kRelaxation times the sum of its pairs' half overlaps (over-
   // relaxed Jacobi); the grains grow by 2% once no overlap exceeds kGrowthGate. Measured (4 seeds
@@ -74,6 +79,8 @@ bool grow_without_overlaps(const PackingRequest& req, Grains& grains) {
   constexpr int kStuckSweeps = 4000;
   double a_max = 0;
   for (double a : grains.radius) a_max = std::max(a_max, a);
+  const double across = req.periodic_y ? std::min(req.length, req.height) : req.length;
+  const double skin = std::min(kSkin, across / 3 * (1 - 1e-9) - 2 * a_max);
   std::vector<double> moved_x(n, 0.0), moved_y(n, 0.0);
   double growth = 0.5, growth_at_build = 0, max_moved2 = 0;
   double worst_at_progress = std::numeric_limits<double>::infinity();
@@ -82,11 +89,11 @@ bool grow_without_overlaps(const PackingRequest& req, Grains& grains) {
   for (int sweep = 0; sweep < 20000; ++sweep) {
     if (req.stop && req.stop()) throw RunStopped("stopped while packing the grains");
     for (std::size_t i = 0; i < n; ++i) scaled[i] = growth * grains.radius[i];
-    if (!built || 2 * std::sqrt(max_moved2) + 2 * a_max * (growth - growth_at_build) > kSkin) {
+    if (!built || 2 * std::sqrt(max_moved2) + 2 * a_max * (growth - growth_at_build) > skin) {
       // positions relative to y_min for the neighbour search
       GrainArray<double> yrel(grains.y);
       for (auto& v : yrel) v -= req.y_min;
-      list.build(grains.x, yrel, scaled, box, kSkin);
+      list.build(grains.x, yrel, scaled, box, skin);
       built = true, growth_at_build = growth, max_moved2 = 0;
       std::fill(moved_x.begin(), moved_x.end(), 0.0);
       std::fill(moved_y.begin(), moved_y.end(), 0.0);

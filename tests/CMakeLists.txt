@@ -3,6 +3,7 @@ add_executable(nlgran_tests
   test_scene.cpp
   test_contact.cpp
   test_neighbor_list.cpp
+  test_packing.cpp
   test_lees_edwards.cpp
   test_plane_shear.cpp
   test_msd.cpp
