@@ -1,6 +1,6 @@
 // The loose packing (dem/packing.cpp) and the neighbour list's search (dem/neighbor_list.cpp),
-// against brute force: the packing leaves no overlap, also in boxes as short as the scene check
-// allows; the list holds exactly the pairs closer than a_i + a_j + skin, whatever the grains' order.
+// against brute force: the packing leaves no overlap, also in the shortest boxes a scene may have;
+// the list holds exactly the pairs closer than a_i + a_j + skin, whatever the grains' order.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -35,18 +35,20 @@ double largest_overlap(const dem::PackingRequest& req, const dem::Grains& g, boo
 }
 }  // namespace
 
-TEST_CASE("a loose packing leaves no overlap, in boxes down to three of the engine's neighbour cells", "[dem][packing]") {
+TEST_CASE("a loose packing leaves no overlap, also in the shortest boxes a scene may have", "[dem][packing]") {
   struct Case {
-    double length, height, fraction;
+    double length, height, fraction, polydispersity;
     bool periodic;
   };
-  // 4.4 d: the shortest box the scene check allows at polydispersity 0.2 is 4.35 d (three cells of
-  // 2 a_max + 0.25); the packing's own list skin does not fit three times there and is cut down
-  for (const Case c : {Case{4.4, 4.4, 0.6, true}, Case{4.4, 8, 0.6, false}, Case{30, 30, 0.8, true},
-                       Case{40, 20, 0.8, false}}) {
+  // 5 d is the least box.length a scene may have; at polydispersity 0.5 the scene check asks for
+  // 5.25 d (three cells of 2 a_max + 0.25). In neither does the packing's own list skin fit three
+  // cells across (5.55 and 6.45 d), so the packing cuts it down
+  for (const Case c : {Case{5, 5, 0.6, 0.2, true}, Case{5, 8, 0.6, 0.2, false}, Case{5.3, 5.3, 0.6, 0.5, true},
+                       Case{30, 30, 0.8, 0.2, true}, Case{40, 20, 0.8, 0.2, false}}) {
     for (std::uint64_t seed : {1, 2}) {
       dem::PackingRequest req;
       req.length = c.length, req.height = c.height, req.packing_fraction = c.fraction, req.periodic_y = c.periodic;
+      req.polydispersity = c.polydispersity;
       req.y_min = c.periodic ? 0.0 : 1.5;
       std::mt19937_64 rng(seed);
       dem::Grains g;
