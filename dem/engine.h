@@ -270,18 +270,19 @@ class Engine {
   void find_reach() {
     constexpr std::size_t kSpanGap = 16;
     std::vector<std::vector<Span>> reach(static_cast<std::size_t>(threads_));
-    std::vector<std::uint32_t> hit;
+    std::vector<std::uint8_t> hit(grains.size(), 0);  // the grains t's rows reach, marked (cleared as read)
     for (int t = 0; t < threads_; ++t) {
       const auto [lo, hi] = own(t);
-      hit.assign(list.partner.begin() + list.row_start[lo], list.partner.begin() + list.row_start[hi]);
-      std::sort(hit.begin(), hit.end());
+      for (std::uint32_t k = list.row_start[lo]; k < list.row_start[hi]; ++k) hit[list.partner[k]] = 1;
       std::vector<Span>& spans = reach[std::size_t(t)];
       if (hi > lo) spans.push_back({lo, hi});
-      for (std::uint32_t j : hit) {
+      for (std::size_t j = lo; j < hit.size(); ++j) {  // ascending, as a sort of the partners would give them
+        if (!hit[j]) continue;
+        hit[j] = 0;
         if (!spans.empty() && j < spans.back().hi + kSpanGap) {
           spans.back().hi = std::max<std::size_t>(spans.back().hi, j + 1);
         } else {
-          spans.push_back({j, std::size_t(j) + 1});
+          spans.push_back({j, j + 1});
         }
       }
     }
