@@ -5,6 +5,7 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 
 #include "core/error.h"
 
@@ -81,6 +82,9 @@ bool grow_without_overlaps(const PackingRequest& req, Grains& grains) {
   for (double a : grains.radius) a_max = std::max(a_max, a);
   const double across = req.periodic_y ? std::min(req.length, req.height) : req.length;
   const double skin = std::min(kSkin, across / 3 * (1 - 1e-9) - 2 * a_max);
+  if (!(skin > 0))  // the scene check keeps boxes longer than three cells of 2 a_max + the engine's skin
+    throw std::invalid_argument("packing: the box is shorter than three grain diameters (" + std::to_string(across) +
+                                " d)");
   std::vector<double> moved_x(n, 0.0), moved_y(n, 0.0);
   double growth = 0.5, growth_at_build = 0, max_moved2 = 0;
   double worst_at_progress = std::numeric_limits<double>::infinity();
