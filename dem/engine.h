@@ -276,7 +276,7 @@ class Engine {
       for (std::uint32_t k = list.row_start[lo]; k < list.row_start[hi]; ++k) hit[list.partner[k]] = 1;
       std::vector<Span>& spans = reach[std::size_t(t)];
       if (hi > lo) spans.push_back({lo, hi});
-      for (std::size_t j = lo; j < hit.size(); ++j) {  // ascending, as a sort of the partners would give them
+      for (std::size_t j = lo; j < hit.size(); ++j) {  // ascending, as sorted partners; all come after lo (half list)
         if (!hit[j]) continue;
         hit[j] = 0;
         if (!spans.empty() && j < spans.back().hi + kSpanGap) {

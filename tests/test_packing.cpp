@@ -8,30 +8,35 @@
 #include <random>
 #include <vector>
 
+#include "core/units.h"
 #include "dem/packing.h"
 
 using namespace nlgran;
 
 namespace {
-/// The largest overlap of any pair (minimum image; 0 if none) and whether every grain is inside
-/// the region (walls: a from y_min and y_min + H).
-double largest_overlap(const dem::PackingRequest& req, const dem::Grains& g, bool& inside) {
+/// The largest overlap of any pair (minimum image; 0 if none).
+double largest_overlap(const dem::PackingRequest& req, const dem::Grains& g) {
   const dem::BoxImages box{req.length, req.height, req.periodic_y, 0.0};
   double worst = 0;
-  inside = true;
-  for (std::size_t i = 0; i < g.size(); ++i) {
-    inside = inside && g.x[i] >= 0 && g.x[i] < req.length;
-    if (req.periodic_y)
-      inside = inside && g.y[i] >= req.y_min && g.y[i] < req.y_min + req.height;
-    else
-      inside = inside && g.y[i] >= req.y_min + g.radius[i] - 1e-12 && g.y[i] <= req.y_min + req.height - g.radius[i] + 1e-12;
+  for (std::size_t i = 0; i < g.size(); ++i)
     for (std::size_t j = i + 1; j < g.size(); ++j) {
       double dx = g.x[i] - g.x[j], dy = g.y[i] - g.y[j];
       box.minimum_image(dx, dy);
       worst = std::max(worst, g.radius[i] + g.radius[j] - std::sqrt(dx * dx + dy * dy));
     }
-  }
   return worst;
+}
+
+/// Is every grain inside the region (periodic: its centre in the box; walled: a from y_min and
+/// from y_min + H)?
+bool all_inside(const dem::PackingRequest& req, const dem::Grains& g) {
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    const double lo = req.periodic_y ? req.y_min : req.y_min + g.radius[i] - 1e-12;
+    const double hi = req.periodic_y ? req.y_min + req.height : req.y_min + req.height - g.radius[i] + 1e-12;
+    if (!(g.x[i] >= 0 && g.x[i] < req.length && g.y[i] >= lo && (req.periodic_y ? g.y[i] < hi : g.y[i] <= hi)))
+      return false;
+  }
+  return true;
 }
 }  // namespace
 
@@ -54,12 +59,11 @@ TEST_CASE("a loose packing leaves no overlap, also in the shortest boxes a scene
       dem::Grains g;
       dem::generate_loose_packing(req, rng, g);
       double area = 0;
-      for (double a : g.radius) area += std::acos(-1.0) * a * a;
-      bool inside = false;
+      for (double a : g.radius) area += units::disk_area(2 * a);
       INFO("box " << c.length << " x " << c.height << (c.periodic ? " periodic" : " walled") << ", seed " << seed);
       CHECK(area >= c.fraction * c.length * c.height);
-      CHECK(largest_overlap(req, g, inside) <= 0);
-      CHECK(inside);
+      CHECK(largest_overlap(req, g) <= 0);
+      CHECK(all_inside(req, g));
     }
   }
 }
@@ -67,37 +71,38 @@ TEST_CASE("a loose packing leaves no overlap, also in the shortest boxes a scene
 TEST_CASE("the list holds exactly the pairs closer than a_i + a_j + skin, each in its lower grain's row", "[dem][list]") {
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  for (const bool periodic : {true, false}) {
-    for (const double shift : {0.0, 7.3}) {
-      if (!periodic && shift != 0) continue;
-      const double L = 20, H = 15, skin = 0.25;
-      const std::size_t n = 400, immobile = periodic ? n : n - 40;  // walled: the last 40 immobile
-      dem::GrainArray<double> x(n), y(n), r(n);
-      for (std::size_t i = 0; i < n; ++i)  // random positions in random order: grains of a cell far apart in index
-        x[i] = L * unit(rng), y[i] = H * unit(rng), r[i] = 0.4 + 0.2 * unit(rng);
-      const dem::BoxImages box{L, H, periodic, shift};
-      dem::NeighborList list;
-      list.immobile_begin = immobile;
-      list.build(x, y, r, box, skin);
-      std::size_t wrong_rows = 0, pairs = 0;
-      for (std::size_t i = 0; i < n; ++i) {
-        std::vector<std::uint32_t> expected;
-        for (std::size_t j = i + 1; j < n; ++j) {
-          if (i >= immobile && j >= immobile) continue;
-          double dx = x[i] - x[j], dy = y[i] - y[j];
-          box.minimum_image(dx, dy);
-          const double reach = r[i] + r[j] + skin;
-          if (dx * dx + dy * dy < reach * reach) expected.push_back(std::uint32_t(j));
-        }
-        pairs += expected.size();
-        const std::vector<std::uint32_t> listed(list.partner.begin() + list.row_start[i],
-                                                list.partner.begin() + list.row_start[i + 1]);
-        wrong_rows += listed != expected;
+  struct Case {
+    bool periodic;
+    double shift;  ///< Lees-Edwards x shift of the image above
+  };
+  for (const Case c : {Case{true, 0.0}, Case{true, 7.3}, Case{false, 0.0}}) {
+    const double L = 20, H = 15, skin = 0.25;
+    const std::size_t n = 400, immobile = c.periodic ? n : n - 40;  // walled: the last 40 immobile
+    dem::GrainArray<double> x(n), y(n), r(n);
+    for (std::size_t i = 0; i < n; ++i)  // random positions in random order: grains of a cell far apart in index
+      x[i] = L * unit(rng), y[i] = H * unit(rng), r[i] = 0.4 + 0.2 * unit(rng);
+    const dem::BoxImages box{L, H, c.periodic, c.shift};
+    dem::NeighborList list;
+    list.immobile_begin = immobile;
+    list.build(x, y, r, box, skin);
+    std::size_t wrong_rows = 0, pairs = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      std::vector<std::uint32_t> expected;
+      for (std::size_t j = i + 1; j < n; ++j) {
+        if (i >= immobile && j >= immobile) continue;
+        double dx = x[i] - x[j], dy = y[i] - y[j];
+        box.minimum_image(dx, dy);
+        const double reach = r[i] + r[j] + skin;
+        if (dx * dx + dy * dy < reach * reach) expected.push_back(std::uint32_t(j));
       }
-      INFO((periodic ? "periodic" : "walled") << ", shift " << shift);
-      CHECK(wrong_rows == 0);
-      CHECK(list.pairs() == pairs);
-      CHECK(pairs > 2 * n);  // a dense set: rows have candidates in most of their nine cells
+      pairs += expected.size();
+      const std::vector<std::uint32_t> listed(list.partner.begin() + list.row_start[i],
+                                              list.partner.begin() + list.row_start[i + 1]);
+      wrong_rows += listed != expected;
     }
+    INFO((c.periodic ? "periodic" : "walled") << ", shift " << c.shift);
+    CHECK(wrong_rows == 0);
+    CHECK(list.pairs() == pairs);
+    CHECK(pairs > 2 * n);  // a dense set: rows have candidates in most of their nine cells
   }
 }
